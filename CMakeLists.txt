@@ -1,0 +1,123 @@
+cmake_minimum_required(VERSION 3.25)
+project(occnav VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OCCNAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OCCNAV_WITH_RENDER "Build the OSMesa renderer when OSMesa is found" ON)
+option(OCCNAV_WITH_IPOPT "Build the Ipopt oracle when Ipopt is found" ON)
+option(OCCNAV_BUILD_TESTS "Build tests and benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(OCCNAV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# Determinism: no fused multiply-add contraction, so results do not depend on code generation.
+add_compile_options(-ffp-contract=off)
+if(OCCNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(PNG)
+find_package(PkgConfig)
+
+# Warnings for our own code only (PRIVATE on our targets).
+add_library(occnav_warnings INTERFACE)
+target_compile_options(occnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                       -Wno-missing-field-initializers)
+
+# Git commit baked in at configure time (refreshed by scripts/ on every build).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE OCCNAV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT OCCNAV_GIT_COMMIT)
+  set(OCCNAV_GIT_COMMIT "unknown")
+endif()
+
+# ---- libraries, one per layer (DESIGN.md §2); occnav::core bundles them ----
+function(occnav_layer name)
+  cmake_parse_arguments(L "" "" "DIRS;DEPS" ${ARGN})
+  set(srcs)
+  foreach(d ${L_DIRS})
+    file(GLOB_RECURSE s CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${d}/*.cpp)
+    list(APPEND srcs ${s})
+  endforeach()
+  if(srcs)
+    add_library(${name} STATIC ${srcs})
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+    target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE occnav_warnings)
+  else()  # a layer with no sources yet is a header-only interface
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR}/include)
+    target_link_libraries(${name} INTERFACE ${L_DEPS})
+  endif()
+endfunction()
+
+occnav_layer(occnav_base DIRS core scenario DEPS yaml-cpp)
+target_compile_definitions(occnav_base PUBLIC
+  OCCNAV_VERSION="${PROJECT_VERSION}" OCCNAV_GIT_COMMIT="${OCCNAV_GIT_COMMIT}"
+  OCCNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}" OCCNAV_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  OCCNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+occnav_layer(occnav_sim DIRS sim DEPS occnav_base box2d::box2d)
+occnav_layer(occnav_planning DIRS planning DEPS occnav_base Eigen3::Eigen TBB::tbb)
+occnav_layer(occnav_planners DIRS planners DEPS occnav_planning)
+occnav_layer(occnav_episode DIRS episode DEPS occnav_sim occnav_planners nlohmann_json::nlohmann_json)
+occnav_layer(occnav_sweep DIRS sweep DEPS occnav_episode SQLite::SQLite3 TBB::tbb)
+add_library(occnav_core INTERFACE)
+target_link_libraries(occnav_core INTERFACE occnav_sweep)
+add_library(occnav::core ALIAS occnav_core)
+
+# ---- renderer: OSMesa when present, otherwise a stub that reports "unavailable" ----
+set(OCCNAV_HAVE_OSMESA OFF)
+if(OCCNAV_WITH_RENDER AND PkgConfig_FOUND AND PNG_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  if(OSMESA_FOUND)
+    set(OCCNAV_HAVE_OSMESA ON)
+  endif()
+endif()
+file(GLOB OCCNAV_RENDER_COMMON CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/common/*.cpp)
+if(OCCNAV_HAVE_OSMESA)
+  file(GLOB OCCNAV_RENDER_IMPL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/osmesa/*.cpp)
+else()
+  file(GLOB OCCNAV_RENDER_IMPL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/noop/*.cpp)
+endif()
+add_library(occnav_render STATIC ${OCCNAV_RENDER_COMMON} ${OCCNAV_RENDER_IMPL})
+target_link_libraries(occnav_render PUBLIC occnav_episode PRIVATE occnav_warnings)
+if(OCCNAV_HAVE_OSMESA)
+  # OSMesa alone provides the GL symbols (linking libGL first gives a blank image).
+  target_link_libraries(occnav_render PRIVATE PkgConfig::OSMESA PNG::PNG)
+  target_compile_definitions(occnav_render PUBLIC OCCNAV_HAVE_OSMESA=1)
+elseif(PNG_FOUND)
+  target_link_libraries(occnav_render PRIVATE PNG::PNG)
+endif()
+message(STATUS "occnav: OSMesa renderer ${OCCNAV_HAVE_OSMESA}")
+
+# ---- optional Ipopt oracle (issue: external oracle) ----
+set(OCCNAV_HAVE_IPOPT OFF)
+if(OCCNAV_WITH_IPOPT AND PkgConfig_FOUND)
+  pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+  if(IPOPT_FOUND)
+    set(OCCNAV_HAVE_IPOPT ON)
+  endif()
+endif()
+message(STATUS "occnav: Ipopt oracle ${OCCNAV_HAVE_IPOPT}")
+
+# ---- the executable ----
+file(GLOB OCCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(occnav ${OCCNAV_CLI_SOURCES})
+target_link_libraries(occnav PRIVATE occnav_core occnav_render CLI11::CLI11 occnav_warnings)
+
+if(OCCNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

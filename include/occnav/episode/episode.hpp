@@ -1,0 +1,44 @@
+// One episode, end to end: world, vehicle, perception, planner, recorder, metrics. A pure
+// function of (scenario, planner configuration, seed): same inputs, same trace, whatever the
+// thread count; only measured times differ.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "occnav/episode/metrics.hpp"
+#include "occnav/episode/record.hpp"
+#include "occnav/planning/params.hpp"
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav {
+
+struct EpisodeOptions {
+  std::string planner = "tracker";
+  std::vector<std::pair<std::string, std::string>> overrides;  // "--set planner.KEY=VALUE" pairs
+  std::optional<std::uint64_t> seed;   // replaces the scenario's seed
+  bool record_steps = false;           // keep every step's plan and obstacles (for rendering)
+  double wall_clock_limit_s = 0.0;     // 0: none; else the episode stops with an error status
+  // Called after every control step (for progress, live snapshots); may be empty.
+  std::function<void(const RecordedStep&)> on_step;
+};
+
+struct EpisodeResult {
+  std::string scenario_name;
+  std::string planner;
+  std::uint64_t seed = 0;
+  ParamSet params;                     // resolved planner parameters
+  EpisodeMetrics metrics;
+  EpisodeRecord record;
+  std::string status = "ok";           // "ok", or "error: ..." when the episode could not finish
+};
+
+// Runs one episode. Bad configuration (unknown planner or parameter) throws InputError; a
+// planner fault is survived and counted (fallbacks), never thrown.
+EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options);
+
+}  // namespace occnav

@@ -1,0 +1,44 @@
+// The metrics of DESIGN.md §4, one definition used everywhere (results, sweeps, tables, checks).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "occnav/episode/record.hpp"
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav {
+
+struct EpisodeMetrics {
+  bool collision = false;             // any contact of the car with an obstacle
+  int collision_count = 0;            // distinct contacts that began
+  double first_collision_t = -1.0;    // s, -1 without collision
+  std::string first_collision_obstacle;
+  double lat_vel_range = 0.0;         // max − min lateral velocity, m/s (paper's "Max Lat. Vel. Variance")
+  double lat_vel_std = 0.0;           // standard deviation of lateral velocity, m/s
+  double peak_lat_acc = 0.0;          // max |lateral acceleration|, m/s²
+  double solve_ms_mean = 0.0, solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
+  double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p99 = 0.0, plan_ms_max = 0.0;
+  bool success = false;               // reached the goal tolerance within the time limit
+  double time_to_goal = -1.0;         // s, -1 when not reached
+  double min_clearance = 0.0;         // smallest footprint-to-obstacle distance, m
+  double path_length = 0.0;           // m
+  double mean_speed = 0.0;            // path length / duration, m/s
+  double duration = 0.0;              // simulated time, s
+  double iterations_mean = 0.0;       // solver (ADMM) iterations per step
+  double converged_fraction = 0.0;    // steps whose solve converged
+  int fallback_count = 0;             // steps that used the fallback
+  int steps = 0;                      // control steps
+
+  // (key, value) in a fixed order; booleans as 0/1. Keys are the ones DESIGN.md §4 names.
+  std::vector<std::pair<std::string, double>> numeric() const;
+};
+
+// Computes the metrics of a recorded episode against its scenario.
+EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scenario);
+
+// Percentile with linear interpolation between order statistics (p in [0, 100]); 0 for empty.
+double percentile(std::vector<double> values, double p);
+
+}  // namespace occnav

@@ -1,0 +1,68 @@
+// What an episode leaves behind: the trace (one row per control step), events, and, when asked,
+// every step's plan and obstacle states so that a renderer can redraw any moment afterwards.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "occnav/core/geometry.hpp"
+#include "occnav/planning/plan.hpp"
+
+namespace occnav {
+
+// One control step of the trace. "lat"/"lon" are relative to the reference path at the robot's
+// projection (DESIGN.md §4): lon along its tangent, lat along its left normal.
+struct TraceRow {
+  double t = 0.0;            // s
+  Pose pose;                 // footprint centre
+  double v = 0.0;            // speed, m/s
+  double omega = 0.0;        // yaw rate, rad/s
+  double steer = 0.0;        // steering angle, rad
+  double v_lon = 0.0;        // m/s
+  double v_lat = 0.0;        // m/s
+  double a_lat = 0.0;        // lateral acceleration, m/s², v_lat differentiated at the control rate
+  double v_cmd = 0.0;        // planner command, m/s
+  double omega_cmd = 0.0;    // rad/s
+  double plan_ms = 0.0;      // whole plan() call, ms
+  double solve_ms = 0.0;     // optimiser part, ms
+  int iterations = 0;
+  bool converged = false;
+  bool fallback = false;
+  PlanStatus status = PlanStatus::kOpenLoop;
+  double clearance = 0.0;    // distance from the footprint to the nearest obstacle box, m
+  int visible_count = 0;
+};
+
+enum class EventKind { kFirstSeen, kMoverStarted, kCollision, kClosestApproach, kGoalReached };
+const char* to_string(EventKind k);
+
+struct EpisodeEvent {
+  double t = 0.0;
+  EventKind kind = EventKind::kCollision;
+  int obstacle = -1;         // index into the scenario's obstacles, -1 when none
+  std::string detail;
+};
+
+// State of the world at one control step, for replay and rendering.
+struct RecordedObstacle {
+  OrientedBox box;
+  bool visible = false;
+  bool moving = false;
+};
+struct RecordedStep {
+  double t = 0.0;
+  Pose pose;
+  double v = 0.0;
+  double steer = 0.0;
+  Vec2 velocity;                           // world velocity of the footprint centre
+  std::vector<RecordedObstacle> obstacles;
+  Plan plan;                               // the plan computed at this step
+};
+
+struct EpisodeRecord {
+  std::vector<TraceRow> trace;
+  std::vector<EpisodeEvent> events;
+  std::vector<RecordedStep> steps;   // filled when EpisodeOptions::record_steps is set
+};
+
+}  // namespace occnav

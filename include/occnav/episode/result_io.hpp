@@ -1,0 +1,25 @@
+// Writing an episode's outputs: result.json (metrics, resolved configuration, seed, versions,
+// machine) and trace.csv; and reading them back (for rendering and checks).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "occnav/episode/episode.hpp"
+
+namespace occnav {
+
+// Build and machine facts for manifests: occnav version, git commit, build type, compiler, CPU.
+nlohmann::json build_info();
+// result.json content.
+nlohmann::json result_to_json(const EpisodeResult& r, const Scenario& scenario);
+// trace.csv content (header line first).
+std::string trace_to_csv(const EpisodeRecord& record);
+// Recorded steps (for `occnav render`) as JSON, and back.
+nlohmann::json steps_to_json(const EpisodeRecord& record);
+std::vector<RecordedStep> steps_from_json(const nlohmann::json& j);
+// Writes `content` to `path` atomically (temporary file in the same folder, then rename).
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace occnav

@@ -1,0 +1,59 @@
+// Declared planner parameters (OMPL's declareParam): each has a key, a default, a unit, a valid
+// range and a one-line description. Values come from the planner defaults, then the scenario's
+// `planners:` section, then a suite's grid, then `--set planner.KEY=VALUE`, in that order.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav {
+
+enum class ParamKind { kNumber, kInteger, kBool, kList, kChoice };
+
+struct ParamDecl {
+  std::string key;
+  ParamKind kind = ParamKind::kNumber;
+  ParamValue default_value;
+  std::string unit;                  // "m/s", "steps", "" ...
+  double min = -1e300;               // inclusive range for numbers, integers and list entries
+  double max = 1e300;
+  std::vector<std::string> choices;  // for kChoice
+  std::string doc;
+};
+
+// The parameter values of one planner instance: declared keys only, each range-checked.
+class ParamSet {
+ public:
+  ParamSet() = default;
+  explicit ParamSet(std::vector<ParamDecl> decls);
+
+  const std::vector<ParamDecl>& declarations() const { return decls_; }
+  bool has(const std::string& key) const;
+  // Sets a value, throwing InputError (naming `where`, key and value) if the key is unknown, the
+  // type is wrong or the value is out of range.
+  void set(const std::string& key, const ParamValue& value, const SourceLocation& where = {});
+  // Parses a command-line text value ("1.5", "[0, 0.5, 1]", "true", "conservative") and sets it.
+  void set_from_text(const std::string& key, const std::string& text, const SourceLocation& where = {});
+
+  double number(const std::string& key) const;
+  int integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  const std::vector<double>& list(const std::string& key) const;
+  const std::string& choice(const std::string& key) const;
+
+  // Every key with its current value, in declaration order (for result.json and case ids).
+  std::vector<std::pair<std::string, ParamValue>> values() const;
+
+ private:
+  const ParamDecl& decl(const std::string& key) const;
+  std::vector<ParamDecl> decls_;
+  std::map<std::string, ParamValue> values_;
+};
+
+// Text form of a value: numbers with up to 17 significant digits, lists as "[a, b]".
+std::string to_text(const ParamValue& v);
+
+}  // namespace occnav

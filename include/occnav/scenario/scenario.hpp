@@ -1,0 +1,105 @@
+// The scenario: everything an episode needs to know about the world, the robot and the run,
+// loaded once from YAML, validated, and immutable afterwards (the "model" of MuJoCo's
+// model/data split). Units are SI: metres, seconds, radians, m/s, m/s².
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "occnav/core/error.hpp"
+#include "occnav/core/geometry.hpp"
+
+namespace occnav {
+
+// The simulated car: kinematic Ackermann (bicycle) model with limits. The planning model is the
+// unicycle of eq. (ctrl system detail); the car turns its (v, ω) into a steering angle.
+struct RobotSpec {
+  double length = 0.8;            // footprint along the heading, m (paper: 800 mm)
+  double width = 0.4;             // footprint across, m (paper: 400 mm)
+  double wheelbase = 0.5;         // rear to front axle, m
+  double max_steer = 0.6;         // steering-angle limit |δ|, rad
+  double max_steer_rate = 2.0;    // steering-rate limit |dδ/dt|, rad/s
+  double max_speed = 2.5;         // forward speed limit, m/s
+  double min_speed = 0.0;         // reverse not used by default, m/s
+  double max_accel = 2.0;         // acceleration limit, m/s²
+  double max_decel = 4.0;         // braking limit (positive number), m/s²
+  double v_ref = 1.8;             // reference speed, m/s (paper: 1.8)
+  Pose start;                     // start pose (at rest)
+  Vec2 goal;                      // goal position, m
+  double goal_tolerance = 0.5;    // success radius around the goal, m
+
+  // Radius of the circle around the car's centre that contains its footprint, m.
+  double bounding_radius() const { return 0.5 * std::hypot(length, width); }
+  // Largest yaw rate the steering limit allows at speed v: |ω| ≤ v·tan(δ_max)/L, rad/s.
+  double max_yaw_rate(double v) const { return std::abs(v) * std::tan(max_steer) / wheelbase; }
+};
+
+// Range-and-angle sensor; visibility follows Assumption 1 (an obstacle is seen when its centre
+// is in the field of view and the ray to the centre hits it first).
+struct SensorSpec {
+  double range = 12.0;            // m
+  double fov = 2.0 * kPi / 3.0;   // full field-of-view angle, rad (centred on the heading)
+};
+
+// Optional lateral motion of an obstacle: it starts moving when the robot's centre comes within
+// `trigger_distance` of the obstacle's box, at `velocity` along the lateral axis (the left normal
+// of the reference path at the obstacle's projection; negative moves right), and stops after
+// `travel` metres.
+struct LateralMotion {
+  double trigger_distance = 2.0;  // m (paper: 2 m)
+  double velocity = 0.8;          // signed lateral speed, m/s (paper: 0.6–1.0)
+  double travel = 4.0;            // distance before it stops, m
+};
+
+struct ObstacleSpec {
+  std::string name;
+  OrientedBox box;                       // centre, full size, yaw
+  std::optional<LateralMotion> motion;   // absent: static
+  SourceLocation where;                  // for messages that name the obstacle's entry
+};
+
+struct SimSpec {
+  double physics_rate = 100.0;    // vehicle integration and Box2D step, Hz
+  double control_rate = 10.0;     // planner calls, Hz (must divide physics_rate)
+  double time_limit = 40.0;       // s
+  bool stop_on_collision = false; // default: go on, as the paper reports metrics after contact
+};
+
+// A planner parameter value as written in a file or on the command line.
+using ParamValue = std::variant<double, std::vector<double>, std::string>;
+
+struct ParamOverride {
+  std::string key;
+  ParamValue value;
+  SourceLocation where;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;                 // the YAML it came from ("" when generated)
+  RobotSpec robot;
+  SensorSpec sensor;
+  std::vector<Vec2> reference_path;        // polyline, at least two points (default start→goal)
+  std::vector<ObstacleSpec> obstacles;
+  Vec2 default_obstacle_size{1.5, 1.5};    // hypothesised-obstacle size for planners, m
+  SimSpec sim;
+  std::uint64_t seed = 1;
+  // Planner parameter overrides, per planner name ("*" applies to every planner that has the key).
+  std::map<std::string, std::vector<ParamOverride>> planner_params;
+};
+
+// Lateral axis of the reference path at the projection of `p`: left unit normal (paper: +y).
+Vec2 path_left_normal(const std::vector<Vec2>& path, Vec2 p);
+// Projection of `p` on the polyline: arc length s (m) and signed lateral offset d (m, + left).
+struct PathProjection {
+  double s = 0.0;
+  double d = 0.0;
+  Vec2 tangent{1.0, 0.0};
+};
+PathProjection project_on_path(const std::vector<Vec2>& path, Vec2 p);
+
+}  // namespace occnav

@@ -1,0 +1,57 @@
+// The Box2D world: static blocks as static bodies, lateral movers as kinematic bodies started by
+// their trigger, and the car as a dynamic body with a sensor fixture whose transform follows the
+// vehicle model, so Box2D reports its contacts with every obstacle. A contact is a collision.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "occnav/core/geometry.hpp"
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav {
+
+struct ContactEvent {
+  double t = 0.0;       // time of first contact, s
+  int obstacle = -1;    // index into Scenario::obstacles
+};
+
+struct RayHit {
+  int obstacle = -1;        // closest obstacle hit, -1 if none
+  double fraction = 1.0;    // along the segment, in [0, 1]
+  Vec2 point;
+};
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Restores the initial state (obstacles at their start, movers idle, no contacts).
+  void reset();
+  // Advances by dt: places the car at `car_pose`, starts movers whose trigger the car has
+  // reached, moves the movers (stopping them after their travel), steps Box2D and records
+  // contacts that began in this step.
+  void step(double dt, const Pose& car_pose, Vec2 car_velocity);
+
+  double time() const;
+  int obstacle_count() const;
+  OrientedBox obstacle_box(int i) const;      // current box
+  Vec2 obstacle_velocity(int i) const;        // current velocity, m/s
+  bool obstacle_triggered(int i) const;       // a mover that has started
+  // Contacts that began during the last step.
+  const std::vector<ContactEvent>& new_contacts() const;
+  // Obstacles currently touching the car.
+  std::vector<int> touching() const;
+  // Closest obstacle hit by the segment from a to b (Box2D ray cast, clipped to the closest hit).
+  RayHit ray_cast(Vec2 a, Vec2 b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace occnav

@@ -1,0 +1,37 @@
+# Shared by scripts/run and scripts/test: installs the Debian packages occnav needs (once) and
+# builds Release into build/. Sourced, not run.
+set -euo pipefail
+OCCNAV_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OCCNAV_BUILD="${OCCNAV_BUILD:-$OCCNAV_ROOT/build}"
+OCCNAV_JOBS="${OCCNAV_JOBS:-2}"
+
+# Debian packages: build tools, libraries (DESIGN.md §6), and the optional renderer, plotter, oracle.
+OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
+  nlohmann-json3-dev libtbb-dev libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev)
+
+occnav_install_packages() {
+  local missing=()
+  for p in "${OCCNAV_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "occnav: these Debian packages are missing: ${missing[*]}" >&2
+    echo "occnav: run as root (or: sudo apt-get install ${missing[*]}) and try again" >&2
+    exit 1
+  fi
+  echo "occnav: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+occnav_build() {
+  local extra=("$@")
+  if [ ! -f "$OCCNAV_BUILD/CMakeCache.txt" ]; then
+    cmake -S "$OCCNAV_ROOT" -B "$OCCNAV_BUILD" -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >/dev/null
+  fi
+  cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" 2>&1 | grep -E "error|warning: unused|Error" || true
+  cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" >/dev/null
+}

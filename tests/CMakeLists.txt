@@ -1,0 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per folder under tests/unit/<layer>, linked against that layer's library,
+# so each layer's tests build and run on their own: test_<layer>.
+function(occnav_unit_tests layer lib)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${layer} ${srcs})
+  target_link_libraries(test_${layer} PRIVATE ${lib} GTest::gtest_main GTest::gmock occnav_warnings ${ARGN})
+  target_compile_definitions(test_${layer} PRIVATE OCCNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                             OCCNAV_BINARY="$<TARGET_FILE:occnav>")
+  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+occnav_unit_tests(core occnav_base)
+occnav_unit_tests(scenario occnav_base)
+occnav_unit_tests(sim occnav_sim)
+occnav_unit_tests(planning occnav_planners)
+occnav_unit_tests(solver occnav_planning)
+occnav_unit_tests(planners occnav_planners)
+occnav_unit_tests(episode occnav_episode)
+occnav_unit_tests(sweep occnav_sweep)
+occnav_unit_tests(render occnav_render)
+occnav_unit_tests(cli occnav_episode)
+
+# CLI tests drive the built binary.
+if(TARGET test_cli)
+  add_dependencies(test_cli occnav)
+endif()
+
+# Benchmarks are programs, not tests (tests/bench/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND OCCNAV_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# Further test programs (integration, regression gate) register here.
+file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmake)
+foreach(f ${extra_cmake})
+  include(${f})
+endforeach()
