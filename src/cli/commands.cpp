@@ -1,0 +1,15 @@
+#include "commands.hpp"
+
+namespace occnav::cli {
+
+// Declared here, defined in cmd_<name>.cpp. Add a line to each list when adding a command.
+Command make_run_command();
+Command make_validate_command();
+Command make_planners_command();
+Command make_compare_command();
+
+std::vector<Command> all_commands() {
+  return {make_run_command(), make_validate_command(), make_planners_command(), make_compare_command()};
+}
+
+}  // namespace occnav::cli
