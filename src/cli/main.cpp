@@ -12,10 +12,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(OCCNAV_VERSION) + " (" + OCCNAV_GIT_COMMIT + ")");
   std::function<int()> action;
   for (const auto& cmd : occnav::cli::all_commands()) {
-    CLI::App* sub = nullptr;
+    // `add` creates the subcommand `cmd.name` on `app` and returns what running it does.
     auto run = cmd.add(app);
-    sub = app.get_subcommands({}).empty() ? nullptr : app.get_subcommand(cmd.name);
-    if (sub) sub->callback([&action, run] { action = run; });
+    app.get_subcommand(cmd.name)->callback([&action, run] { action = run; });
   }
   try {
     app.parse(argc, argv);
