@@ -1,15 +1,18 @@
 #include "occnav/core/error.hpp"
 
+#include <sstream>
+
 namespace occnav {
 
 std::string SourceLocation::describe() const {
-  std::string s = file.empty() ? std::string("<input>") : file;
+  std::ostringstream s;
+  s << (file.empty() ? "<input>" : file);
   if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    s << ':' << line;
+    if (column > 0) s << ':' << column;
   }
-  if (!key_path.empty()) s += ": key '" + key_path + "'";
-  return s;
+  if (!key_path.empty()) s << ": key '" << key_path << "'";
+  return s.str();
 }
 
 }  // namespace occnav
