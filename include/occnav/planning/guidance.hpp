@@ -1,0 +1,115 @@
+// Guidance point for the horizon end (the target of C_guide in eq. (cost)) from a visibility-PRM
+// over the visible obstacles (the paper's "Visual-PRM"; de Groot et al., ICRA 2023; Siméon,
+// Laumond and Nissoux, 2000; notes in shared/notes/guidance.md).
+//
+// One call of GuidancePlanner::plan():
+//   1. Obstacles: the bounding circles of the visible obstacles at their current positions,
+//      inflated by the robot's bounding radius + `margin`. (A snapshot: no space-time sampling.)
+//      Obstacles whose inflated circle already contains the robot are ignored for the edges that
+//      leave the start, so a robot brushing an inflated circle can still leave it.
+//   2. Sampling window: a rectangle aligned with the robot→goal direction u, spanning
+//      [−window_back, min(‖goal − p‖, sensor.range) + window_ahead] along u and
+//      ±window_half_width across it. Samples are drawn uniformly from it with occnav::Rng seeded
+//      by the caller's `seed` (use derive_seed(obs.seed, obs.step)); samples inside an inflated
+//      circle are discarded. Exactly `samples` draws are made, so the cost is bounded.
+//   3. Visibility-PRM: start and goal are the first two guards, each its own component. A free
+//      sample that sees no guard becomes a new guard (new component); one that sees guards of two
+//      or more different components becomes a connector, joined by an edge to one guard of each
+//      such component, which are merged; every other sample is discarded. "Sees" = the straight
+//      segment misses every inflated circle. If the start sees the goal, the roadmap is skipped.
+//   4. Path: Dijkstra (Euclidean edge lengths) from start to goal over the roadmap, then
+//      deterministic shortcutting: the path is resampled every `shortcut_step` metres and, from
+//      each kept point, the walk jumps to the last consecutive point it can still see.
+//   5. Guidance point: the point at arc length v_ref·horizon_time from the robot along the path,
+//      clamped to the goal.
+//   Fallback (status kFallback, `fallback` true): goal inside an inflated circle, or start and
+//   goal not connected after all samples. The path is then the straight segment robot → goal and
+//   the guidance point is taken on it the same way.
+//
+// Workspace: all buffers are members sized at construction (samples + 2 nodes), so after the
+// first call plan() does not allocate unless the obstacle count grows beyond what was seen.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "occnav/core/geometry.hpp"
+#include "occnav/planning/observation.hpp"
+
+namespace occnav {
+
+struct GuidanceParams {
+  int samples = 200;               // sample draws per call (free or not)
+  double margin = 0.1;             // inflation beyond the robot's bounding radius, m
+  double horizon_time = 6.0;       // T_h = N·dt, s (paper: 24 × 0.25 s)
+  double window_back = 1.0;        // sampling window behind the robot, along robot→goal, m
+  double window_ahead = 2.0;       // beyond min(goal distance, sensor range), m
+  double window_half_width = 6.0;  // half width across robot→goal, m
+  double shortcut_step = 0.5;      // resampling step of the shortcutting pass, m
+};
+
+enum class GuidanceStatus {
+  kDirect,    // the goal is visible from the start: straight path
+  kRoadmap,   // path found through the visibility roadmap
+  kFallback,  // no path (goal blocked or disconnected): straight line to the goal
+};
+const char* to_string(GuidanceStatus s);
+
+struct GuidanceResult {
+  Vec2 point;                 // guidance point for the horizon end, world, m
+  GuidanceStatus status = GuidanceStatus::kFallback;
+  bool fallback = true;       // status == kFallback
+  double path_length = 0.0;   // length of the (smoothed) path, m
+  int guards = 0;             // roadmap size (start and goal included)
+  int connectors = 0;
+};
+
+class GuidancePlanner {
+ public:
+  explicit GuidancePlanner(GuidanceParams params = {});
+
+  // Plans from obs.pose.p to obs.goal with speed obs.v_ref; `seed` seeds the sampler.
+  GuidanceResult plan(const Observation& obs, std::uint64_t seed);
+
+  const GuidanceParams& params() const { return params_; }
+  // The path of the last call, robot first, goal last (smoothed; the straight line on fallback).
+  const std::vector<Vec2>& path() const { return path_; }
+  // Roadmap of the last call: nodes (0 = start, 1 = goal) and edges as node-index pairs.
+  const std::vector<Vec2>& nodes() const { return nodes_; }
+  struct Edge {
+    int a = 0;
+    int b = 0;
+    double length = 0.0;  // m
+  };
+  const std::vector<Edge>& edges() const { return edges_; }
+  // Inflated obstacle circles of the last call.
+  const std::vector<Circle>& inflated() const { return inflated_; }
+
+  // Point at arc length s (m) along a polyline, clamped to its ends.
+  static Vec2 point_at_arc_length(const std::vector<Vec2>& polyline, double s);
+
+ private:
+  bool segment_free(Vec2 a, Vec2 b) const;
+  bool segment_free_from_start(Vec2 b) const;
+  bool point_free(Vec2 p) const;
+  int find(int i);
+  void smooth_path();
+
+  GuidanceParams params_;
+  std::vector<Circle> inflated_;
+  std::vector<unsigned char> contains_start_;  // inflated_[k] contains the start
+  std::vector<Vec2> nodes_;
+  std::vector<int> parent_;                    // union-find over nodes
+  std::vector<int> is_guard_;
+  std::vector<int> seen_roots_;                // per-sample scratch: components seen
+  std::vector<int> seen_guards_;
+  std::vector<Edge> edges_;
+  std::vector<double> dist_;
+  std::vector<int> prev_;
+  std::vector<unsigned char> done_;
+  std::vector<Vec2> raw_path_;
+  std::vector<Vec2> dense_;
+  std::vector<Vec2> path_;
+};
+
+}  // namespace occnav

@@ -1,0 +1,109 @@
+// Occluded regions (paper Section IV-A-1, eqs. m1/m2 and occluded region) and visibility queries.
+//
+// For a visible obstacle with bounding circle (centre at distance d from the robot, radius r),
+// the occluded region is the cone between the two tangent lines drawn from the robot's centre to
+// the circle, behind the obstacle. The paper writes the tangent lines as y = m1·x and y = m2·x in
+// the body frame (eq. m1/m2); those slopes are singular when a tangent is vertical in the body
+// frame (x_rel² = r²) and their direction vector (1, m)/√(1+m²) points the wrong way for a tangent
+// with negative body-frame x. We therefore carry the same lines as ANGLES,
+//
+//     β = atan2(y_rel, x_rel),  α = asin(r / d),  tangent angles β + α (line 1, slope m1) and
+//     β − α (line 2, slope m2),
+//
+// which are regular everywhere d > r, and provide the paper's slopes only for testing.
+//
+// Selection rule (select_occluded_regions): among the visible obstacles, an obstacle makes a
+// candidate region when
+//   (a) the robot is outside its bounding circle (d > r + kInsideTolerance; otherwise there is no
+//       cone, the robot is in collision with the circle and the obstacle constraint handles it),
+//   (b) the shadow starts within sensor range (tangent length √(d² − r²) < sensor.range), so it
+//       hides something the robot could otherwise have seen, and
+//   (c) its cone [β − α, β + α] overlaps the field of view [−fov/2, fov/2] around the heading
+//       (the area ahead; always true for obstacles visible under Assumption 1, checked anyway).
+// Candidates are ordered by centre distance d (ties: smaller obstacle id, then index), and the
+// first `max_regions` are kept (paper: the two nearest occluded regions).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "occnav/core/geometry.hpp"
+#include "occnav/planning/observation.hpp"
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav {
+
+// Robot centres closer than r + kInsideTolerance to an occluder's centre count as inside it, m.
+inline constexpr double kInsideTolerance = 1e-9;
+
+// The two tangent lines from the robot to one circle, in the robot's body frame.
+struct TangentLines {
+  double bearing = 0.0;         // β = atan2(y_rel, x_rel), body frame, rad
+  double half_angle = 0.0;      // α = asin(r / d), rad (π/2 when d ≤ r)
+  double angle[2] = {0.0, 0.0}; // [0] = β + α (slope m1), [1] = β − α (slope m2), body frame, rad
+  double distance = 0.0;        // d = ‖(x_rel, y_rel)‖, m
+  double length = 0.0;          // √(d² − r²): robot centre to each tangent point, m (0 if d ≤ r)
+  bool robot_inside = false;    // d ≤ r + kInsideTolerance: no cone exists
+};
+
+// Tangent lines from the origin to a circle of radius `r` centred at `rel_body` (body frame).
+// Always finite; when the origin is inside the circle, `robot_inside` is set, α = π/2 and
+// length = 0.
+TangentLines tangent_lines(Vec2 rel_body, double r);
+
+// The paper's slopes, eq. (m1/m2): m1 = (x·y + r·√(x²+y²−r²)) / (x² − r²), m2 likewise with −.
+// m1 = tan(β + α), m2 = tan(β − α). Returns nullopt when x² − r² is (near) zero (a vertical
+// tangent, |x² − r²| ≤ 1e-12) or the origin is inside the circle. For tests and documentation
+// only; the planner uses the angles.
+struct PaperSlopes {
+  double m1 = 0.0;
+  double m2 = 0.0;
+};
+std::optional<PaperSlopes> paper_slopes(Vec2 rel_body, double r);
+
+// The paper's set membership, eq. (occluded region): A·x < 0 with A = [−m1 1; m2 −1; −1 0],
+// i.e. m2·x < y < m1·x and x > 0, for a body-frame point. Valid only when both tangents point
+// forward (x_rel > r); the exact test is point_in_occluded_region().
+bool paper_region_contains(const PaperSlopes& m, Vec2 p_body);
+
+// One occluded region: apex at the robot, bounded by two tangent lines, behind the occluder.
+struct OccludedRegion {
+  int obstacle_index = -1;     // index into Observation::obstacles
+  int obstacle_id = -1;        // VisibleObstacle::id
+  Circle occluder;             // occluder's bounding circle, world frame (r = r_obs)
+  Vec2 apex;                   // robot centre p = (p_x, p_y), world frame
+  double robot_heading = 0.0;  // θ used for the body frame (the paper's R), rad
+  TangentLines lines;          // body frame
+  Vec2 direction[2];           // world unit vectors along tangent lines 1 and 2 (R·[cos; sin])
+  Vec2 tangent_point[2];       // world tangent points, apex + length·direction[j]
+
+  // World angle of tangent line j (θ + lines.angle[j]), wrapped to (−π, π], rad.
+  double world_angle(int j) const { return wrap_angle(robot_heading + lines.angle[j]); }
+};
+
+// Builds the region for one circle seen from `robot` (whatever the selection rule says).
+// Precondition for a meaningful cone: !tangent_lines(...).robot_inside; otherwise the region is
+// returned with lines.robot_inside set and contains no point.
+OccludedRegion make_occluded_region(const Pose& robot, const Circle& occluder, int obstacle_index = -1,
+                                    int obstacle_id = -1);
+
+// Fills `out` (cleared first, capacity reused) with the nearest `max_regions` occluded regions of
+// the observation's visible obstacles under the selection rule above (paper: max_regions = 2).
+void select_occluded_regions(const Observation& obs, int max_regions, std::vector<OccludedRegion>& out);
+// Convenience form that allocates.
+std::vector<OccludedRegion> select_occluded_regions(const Observation& obs, int max_regions);
+
+// True when the world point lies in the region: inside the angular cone [β − α, β + α] around the
+// occluder AND the segment from the apex to the point meets the occluder's circle (so the point
+// is behind the near arc, or inside the circle itself). False for a region with robot_inside.
+bool point_in_occluded_region(const OccludedRegion& region, Vec2 p_world);
+
+// True when the point is within the sensor's range (‖p − robot‖ ≤ range) and field of view
+// (|wrap(atan2 − θ)| ≤ fov/2) and the segment from the robot's centre to it touches no visible
+// obstacle's bounding circle (Assumption 1's ray test, with circles). A point inside a visible
+// obstacle's circle is therefore not visible. `ignore_id` (≥ 0) skips the obstacle with that id,
+// e.g. to ask whether an obstacle's own centre is visible.
+bool is_point_visible(const Pose& robot, const SensorSpec& sensor, const std::vector<VisibleObstacle>& obstacles,
+                      Vec2 p_world, int ignore_id = -1);
+
+}  // namespace occnav

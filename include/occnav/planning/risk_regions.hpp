@@ -1,0 +1,85 @@
+// Risk regions (paper Section IV-A-2, eqs. centers and risk_radius): circles along the two
+// tangent lines of each occluded region that over-approximate where a hidden obstacle moving at
+// up to v_obs,max could come from during the horizon.
+//
+// For occluded region k, tangent line j ∈ {1, 2} and circle i = 0 … N_risk − 1:
+//
+//   centre  c = p + (i·d_risk + √(d_obs² − r_obs²)) · R·[cos φ_j; sin φ_j]         eq. (centers)
+//   radius  r = ‖c − p‖ / (max(v, v_floor) + σ) · v_obs,max + r_obs              eq. (risk_radius)
+//
+// with φ_j the body-frame tangent angle (the paper's (1, m_j)/√(1 + m_j²), see occlusion.hpp) and
+// R the rotation by the robot heading. Three departures from the printed equations, on purpose:
+//
+//   * Speed floor. Eq. (risk_radius) divides by the robot speed v; at rest the radius is
+//     ‖c − p‖/σ·v_obs,max ≈ 10⁴·‖c − p‖ m. We use max(v, v_floor) in place of v (default
+//     v_floor = 0.5 m/s, about a quarter of v_ref): a standing robot treats the hidden obstacle as
+//     able to cover ‖c − p‖·v_obs,max/v_floor, conservative but finite.
+//   * Cap. After the floor the radius is capped at r_max (default 4 m), so one far tangent point
+//     cannot cover the whole scene.
+//   * Containment rule. A circle that already contains the robot makes its branch infeasible at
+//     k = 0, where the state is fixed. The caller's constraint is ‖s(k) − c‖ ≥ r + r_robot +
+//     margin; so each radius is shrunk to r ≤ ‖c − p‖ − (r_robot + containment_clearance), with
+//     r_robot the robot's bounding radius and containment_clearance ≥ the caller's margin. If the
+//     shrunk radius is below min_radius the circle is dropped. Shrinking (rather than dropping at
+//     once) keeps the regions continuous as the robot approaches an occluder's edge.
+//
+// d_risk, the spacing of consecutive centres along a line, is not given in the paper: by default
+// (d_risk = 0) it is the occluder's r_obs, so consecutive circles (radius ≥ r_obs before the
+// containment rule) overlap and cover the line without gaps. r_obs in eq. (risk_radius) is the
+// occluder's bounding radius, as printed (in the paper every obstacle is the same 1.5 m box).
+//
+// RADIUS CONVENTION: the returned radius is eq. (risk_radius) (after floor, cap, containment) and
+// does NOT include the robot's bounding radius. The caller adds the robot's bounding radius + its
+// safety margin, exactly as it does for visible obstacles' bounding circles.
+//
+// Per-branch use: compute the occluded regions once per step (select_occluded_regions), then call
+// compute_risk_regions once per branch configuration (v_obs,max = 0.5, 1.0, …).
+#pragma once
+
+#include <vector>
+
+#include "occnav/core/geometry.hpp"
+#include "occnav/planning/observation.hpp"
+#include "occnav/planning/occlusion.hpp"
+
+namespace occnav {
+
+struct RiskRegionParams {
+  int regions = 2;                     // nearest occluded regions used (paper: 2)
+  int circles_per_line = 2;            // N_risk, circles per tangent line (paper: 2)
+  double d_risk = 0.0;                 // spacing of consecutive centres, m; 0 = the occluder's r_obs
+  double sigma = 1e-4;                 // regulariser σ of eq. (risk_radius), m/s (paper: 1e-4)
+  double v_floor = 0.5;                // speed used in eq. (risk_radius) when v < v_floor, m/s
+  double r_max = 4.0;                  // cap on the radius, m
+  double containment_clearance = 0.2;  // kept clear beyond the robot's bounding radius, m (≥ caller's margin)
+  double min_radius = 0.1;             // circles shrunk below this are dropped, m
+};
+
+// One risk circle.
+struct RiskCircle {
+  Circle circle;            // world frame; radius excludes the robot's radius (see above)
+  int region = 0;           // index into the occluded regions it came from
+  int obstacle_id = -1;     // the occluder's VisibleObstacle::id
+  int line = 0;             // 0 = tangent line 1 (slope m1, angle β + α), 1 = line 2 (m2, β − α)
+  int index = 0;            // i in eq. (centers), 0 … N_risk − 1
+  double paper_radius = 0;  // eq. (risk_radius) with the speed floor, before cap and containment, m
+  bool capped = false;      // the cap r_max was applied
+  bool shrunk = false;      // the containment rule reduced the radius
+};
+
+// Risk circles for the given occluded regions and one assumed hidden-obstacle speed v_obs_max
+// (m/s, ≥ 0). Uses obs.pose, obs.v and obs.robot->bounding_radius() (0 if obs.robot is null).
+// Only the first params.regions entries of `regions` are used. Fills `out` (cleared first,
+// capacity reused), ordered by region, then line, then i; dropped circles are absent.
+void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegion>& regions, double v_obs_max,
+                          const RiskRegionParams& params, std::vector<RiskCircle>& out);
+
+// Convenience: selects the regions (select_occluded_regions(obs, params.regions)) and computes
+// the circles, allocating.
+std::vector<RiskCircle> compute_risk_regions(const Observation& obs, double v_obs_max,
+                                             const RiskRegionParams& params = {});
+
+// Eq. (risk_radius) alone, with the speed floor: dist / (max(v, v_floor) + σ) · v_obs_max + r_obs.
+double risk_radius(double dist, double v, double v_obs_max, double r_obs, const RiskRegionParams& params);
+
+}  // namespace occnav
