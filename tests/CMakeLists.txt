@@ -15,7 +15,7 @@ function(occnav_unit_tests layer lib)
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
-occnav_unit_tests(core occnav_base)
+occnav_unit_tests(core occnav_planning)
 occnav_unit_tests(scenario occnav_base)
 occnav_unit_tests(sim occnav_sim)
 occnav_unit_tests(planning occnav_planners)
