@@ -35,6 +35,9 @@ class World {
   // Advances by dt: places the car at `car_pose`, starts movers whose trigger the car has
   // reached, moves the movers (stopping them after their travel), steps Box2D and records
   // contacts that began in this step.
+  // `car_pose` and `car_velocity` are the car's state at the end of the step (time() + dt, i.e.
+  // after the vehicle's own step); contacts and triggers are stamped with that time. A mover's
+  // displacement is |velocity|·(t − t_trigger), capped at its travel, computed exactly.
   void step(double dt, const Pose& car_pose, Vec2 car_velocity);
 
   double time() const;
@@ -42,11 +45,16 @@ class World {
   OrientedBox obstacle_box(int i) const;      // current box
   Vec2 obstacle_velocity(int i) const;        // current velocity, m/s
   bool obstacle_triggered(int i) const;       // a mover that has started
-  // Contacts that began during the last step.
+  double obstacle_trigger_time(int i) const;  // when a mover started, s (NaN before / static)
+  // Movers that started during the last step, in index order.
+  const std::vector<int>& new_triggers() const;
+  // Contacts that began during the last step, one per obstacle, sorted by obstacle index.
   const std::vector<ContactEvent>& new_contacts() const;
   // Obstacles currently touching the car.
   std::vector<int> touching() const;
   // Closest obstacle hit by the segment from a to b (Box2D ray cast, clipped to the closest hit).
+  // The car's own fixture never blocks; a ray starting inside a box does not report that box
+  // (Box2D polygon ray casts ignore the starting shape). `point` is b when nothing is hit.
   RayHit ray_cast(Vec2 a, Vec2 b) const;
 
  private:

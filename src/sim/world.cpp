@@ -1,0 +1,258 @@
+// The Box2D world behind World: obstacle bodies, the car's sensor body, the contact listener and
+// ray casts. Box2D runs in floats; the true obstacle state (mover displacement, velocity) is kept
+// here in doubles and computed from the trigger time, so obstacle_box() is exact and Box2D's
+// bodies are re-placed from it every step.
+#include "occnav/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <box2d/box2d.h>
+
+namespace occnav {
+
+namespace {
+
+// Fixture user data: obstacle index + 1 for obstacles, 0 for the car.
+constexpr std::uintptr_t kCarTag = 0;
+std::uintptr_t obstacle_tag(int i) { return static_cast<std::uintptr_t>(i) + 1; }
+// GetUserData() is not const in Box2D 2.4, hence the non-const fixture.
+int obstacle_of(b2Fixture* f) { return static_cast<int>(f->GetUserData().pointer) - 1; }
+
+b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+
+// A box polygon with Box2D's skin removed. SetAsBox gives every polygon a radius of
+// b2_polygonRadius (2 cm), and sensor overlap (b2TestOverlap) includes both radii, so contacts
+// would begin while the boxes are still 4 cm apart — more than one physics step at 1.8 m/s. No
+// fixture here is solved (the car is a sensor), so radius 0 is safe and makes overlap exact.
+b2PolygonShape exact_box(Vec2 size) {
+  b2PolygonShape shape;
+  shape.SetAsBox(static_cast<float>(0.5 * size.x), static_cast<float>(0.5 * size.y));
+  shape.m_radius = 0.0f;
+  return shape;
+}
+
+// Records contacts that begin between the car and an obstacle.
+class CarContactListener final : public b2ContactListener {
+ public:
+  std::vector<ContactEvent>* sink = nullptr;
+  double t = 0.0;
+
+  void BeginContact(b2Contact* contact) override {
+    b2Fixture* a = contact->GetFixtureA();
+    b2Fixture* b = contact->GetFixtureB();
+    const int ia = obstacle_of(a), ib = obstacle_of(b);
+    // Exactly one side is the car (obstacle-obstacle pairs never touch: none is dynamic).
+    if ((ia < 0) == (ib < 0)) return;
+    sink->push_back({t, ia < 0 ? ib : ia});
+  }
+};
+
+// Keeps the closest obstacle hit; callbacks come in no particular order, so the returned
+// fraction clips the ray to the best hit so far.
+class ClosestObstacleRay final : public b2RayCastCallback {
+ public:
+  RayHit hit;
+
+  float ReportFixture(b2Fixture* fixture, const b2Vec2& point, const b2Vec2&, float fraction) override {
+    const int i = obstacle_of(fixture);
+    if (i < 0) return -1.0f;  // the car does not block its own sensor
+    // Equal fractions (shared edges) go to the lower index, whatever the callback order.
+    if (hit.obstacle < 0 || fraction < hit.fraction || (fraction == hit.fraction && i < hit.obstacle)) {
+      hit.obstacle = i;
+      hit.fraction = fraction;
+      hit.point = {point.x, point.y};
+    }
+    return fraction;
+  }
+};
+
+}  // namespace
+
+// Episode state of one obstacle.
+struct ObstacleState {
+  b2Body* body = nullptr;
+  Vec2 lateral{0.0, 1.0};      // unit direction of motion (left normal of the path at the start)
+  bool triggered = false;
+  double t_trigger = 0.0;      // time the mover started, s
+  double displacement = 0.0;   // signed distance moved along `lateral`, m
+  bool moving = false;         // started and not yet through its travel
+};
+
+struct World::Impl {
+  Scenario scenario;             // own copy: the world never depends on the caller's lifetime
+  CarContactListener listener;   // declared before b2 so it outlives the Box2D world
+  std::unique_ptr<b2World> b2;
+  b2Body* car = nullptr;
+  std::vector<ObstacleState> obstacles;
+  std::vector<ContactEvent> new_contacts;
+  std::vector<int> new_triggers;
+  double t = 0.0;
+
+  explicit Impl(const Scenario& s) : scenario(s) { build(); }
+
+  // Creates a fresh Box2D world with every body at its initial state.
+  void build() {
+    b2 = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    b2->SetContinuousPhysics(false);  // nothing is solved, time of impact would be wasted work
+    b2->SetContactListener(&listener);
+    listener.sink = &new_contacts;
+    new_contacts.clear();
+    new_triggers.clear();
+    t = 0.0;
+
+    obstacles.assign(scenario.obstacles.size(), ObstacleState{});
+    for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+      const ObstacleSpec& spec = scenario.obstacles[i];
+      ObstacleState& st = obstacles[i];
+      b2BodyDef def;  // static by default
+      if (spec.motion) {
+        def.type = b2_kinematicBody;
+        def.allowSleep = false;
+        st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
+      }
+      def.position = to_b2(spec.box.c);
+      def.angle = static_cast<float>(spec.box.yaw);
+      st.body = b2->CreateBody(&def);
+      const b2PolygonShape shape = exact_box(spec.box.size);
+      b2FixtureDef fix;
+      fix.shape = &shape;
+      fix.userData.pointer = obstacle_tag(static_cast<int>(i));
+      st.body->CreateFixture(&fix);
+    }
+
+    // The car: dynamic (Box2D only pairs fixtures when one body is dynamic), never asleep (a
+    // sleeping pair is not updated), its footprint a sensor (contacts are reported, not solved).
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.allowSleep = false;
+    def.position = to_b2(scenario.robot.start.p);
+    def.angle = static_cast<float>(scenario.robot.start.theta);
+    car = b2->CreateBody(&def);
+    const b2PolygonShape shape = exact_box({scenario.robot.length, scenario.robot.width});
+    b2FixtureDef fix;
+    fix.shape = &shape;
+    fix.isSensor = true;
+    fix.density = 1.0f;
+    fix.userData.pointer = kCarTag;
+    car->CreateFixture(&fix);
+  }
+
+  OrientedBox box(int i) const {
+    OrientedBox b = scenario.obstacles[static_cast<std::size_t>(i)].box;
+    b.c += obstacles[static_cast<std::size_t>(i)].lateral * obstacles[static_cast<std::size_t>(i)].displacement;
+    return b;
+  }
+
+  Vec2 velocity(int i) const {
+    const ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
+    if (!st.moving) return {};
+    return st.lateral * scenario.obstacles[static_cast<std::size_t>(i)].motion->velocity;
+  }
+
+  // Mover state at time t, from its trigger time (exact, no accumulation).
+  void update_mover(int i) {
+    ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
+    const LateralMotion& m = *scenario.obstacles[static_cast<std::size_t>(i)].motion;
+    if (!st.triggered) return;
+    const double speed = std::abs(m.velocity);
+    const double travelled = speed * (t - st.t_trigger);
+    const double dist = std::min(travelled, m.travel);
+    st.displacement = std::copysign(dist, m.velocity);
+    st.moving = speed > 0.0 && travelled < m.travel;
+  }
+
+  // Puts every kinematic body where its exact state says (Box2D integrates them during Step).
+  void place_movers() {
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (!scenario.obstacles[i].motion) continue;
+      const OrientedBox b = box(static_cast<int>(i));
+      obstacles[i].body->SetTransform(to_b2(b.c), static_cast<float>(b.yaw));
+      obstacles[i].body->SetLinearVelocity(to_b2(velocity(static_cast<int>(i))));
+    }
+  }
+};
+
+World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+World::~World() = default;
+
+void World::reset() { impl_->build(); }
+
+void World::step(double dt, const Pose& car_pose, Vec2 car_velocity) {
+  Impl& w = *impl_;
+  w.new_contacts.clear();
+  w.new_triggers.clear();
+  w.t += dt;
+
+  // Start movers whose trigger the car's centre has reached, then bring every mover to time t.
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+    const ObstacleSpec& spec = w.scenario.obstacles[i];
+    if (!spec.motion) continue;
+    ObstacleState& st = w.obstacles[i];
+    if (!st.triggered && w.box(static_cast<int>(i)).distance_to(car_pose.p) <= spec.motion->trigger_distance) {
+      st.triggered = true;
+      st.t_trigger = w.t;
+      w.new_triggers.push_back(static_cast<int>(i));
+    }
+    w.update_mover(static_cast<int>(i));
+  }
+  w.place_movers();
+
+  // Place the car, then let Box2D pair and test the fixtures at these transforms.
+  w.car->SetTransform(to_b2(car_pose.p), static_cast<float>(car_pose.theta));
+  w.car->SetLinearVelocity(to_b2(car_velocity));
+  w.listener.t = w.t;
+  w.b2->Step(static_cast<float>(dt), 1, 1);
+
+  // Step integrated the car and movers by their velocities: put them back at time t, so ray
+  // casts and contacts see the true state.
+  w.place_movers();
+  w.car->SetTransform(to_b2(car_pose.p), static_cast<float>(car_pose.theta));
+
+  // Deterministic order: by obstacle, one event per obstacle.
+  std::sort(w.new_contacts.begin(), w.new_contacts.end(),
+            [](const ContactEvent& a, const ContactEvent& b) { return a.obstacle < b.obstacle; });
+  w.new_contacts.erase(std::unique(w.new_contacts.begin(), w.new_contacts.end(),
+                                   [](const ContactEvent& a, const ContactEvent& b) { return a.obstacle == b.obstacle; }),
+                       w.new_contacts.end());
+}
+
+double World::time() const { return impl_->t; }
+int World::obstacle_count() const { return static_cast<int>(impl_->obstacles.size()); }
+OrientedBox World::obstacle_box(int i) const { return impl_->box(i); }
+Vec2 World::obstacle_velocity(int i) const { return impl_->velocity(i); }
+bool World::obstacle_triggered(int i) const { return impl_->obstacles[static_cast<std::size_t>(i)].triggered; }
+
+double World::obstacle_trigger_time(int i) const {
+  const ObstacleState& st = impl_->obstacles[static_cast<std::size_t>(i)];
+  return st.triggered ? st.t_trigger : std::numeric_limits<double>::quiet_NaN();
+}
+
+const std::vector<ContactEvent>& World::new_contacts() const { return impl_->new_contacts; }
+const std::vector<int>& World::new_triggers() const { return impl_->new_triggers; }
+
+std::vector<int> World::touching() const {
+  std::vector<int> out;
+  for (b2ContactEdge* e = impl_->car->GetContactList(); e; e = e->next) {
+    if (!e->contact->IsTouching()) continue;
+    const int ia = obstacle_of(e->contact->GetFixtureA());
+    const int ib = obstacle_of(e->contact->GetFixtureB());
+    out.push_back(ia < 0 ? ib : ia);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+RayHit World::ray_cast(Vec2 a, Vec2 b) const {
+  ClosestObstacleRay cb;
+  cb.hit.point = b;
+  // Box2D asserts on a zero-length ray; a point sees nothing.
+  const b2Vec2 a2 = to_b2(a), b2v = to_b2(b);
+  if ((b2v - a2).LengthSquared() <= 0.0f) return cb.hit;
+  impl_->b2->RayCast(&cb, a2, b2v);
+  return cb.hit;
+}
+
+}  // namespace occnav
