@@ -15,8 +15,13 @@
 //   3. Visibility-PRM: start and goal are the first two guards, each its own component. A free
 //      sample that sees no guard becomes a new guard (new component); one that sees guards of two
 //      or more different components becomes a connector, joined by an edge to one guard of each
-//      such component, which are merged; every other sample is discarded. "Sees" = the straight
-//      segment misses every inflated circle. If the start sees the goal, the roadmap is skipped.
+//      such component, which are merged. Extension (Nieuwenhuisen and Overmars' "useful
+//      cycles"): a sample that sees two guards g1, g2 of the SAME component is also kept as a
+//      connector when the roadmap distance between them exceeds useful_cycle_ratio × (‖q − g1‖ +
+//      ‖q − g2‖); without it the roadmap is a tree holding only the first topology found, and
+//      with per-step seeds the guidance could flip between gaps from step to step. Every other
+//      sample is discarded. "Sees" = the straight segment misses every inflated circle. If the
+//      start sees the goal, the roadmap is skipped.
 //   4. Path: Dijkstra (Euclidean edge lengths) from start to goal over the roadmap, then
 //      deterministic shortcutting: the path is resampled every `shortcut_step` metres and, from
 //      each kept point, the walk jumps to the last consecutive point it can still see.
@@ -46,6 +51,7 @@ struct GuidanceParams {
   double window_ahead = 2.0;       // beyond min(goal distance, sensor range), m
   double window_half_width = 6.0;  // half width across robot→goal, m
   double shortcut_step = 0.5;      // resampling step of the shortcutting pass, m
+  double useful_cycle_ratio = 1.05;  // keep a same-component connector when it shortens by this factor; ≤ 0 disables
 };
 
 enum class GuidanceStatus {
@@ -93,6 +99,9 @@ class GuidancePlanner {
   bool segment_free_from_start(Vec2 b) const;
   bool point_free(Vec2 p) const;
   int find(int i);
+  void add_guard(Vec2 q);
+  void add_connector(Vec2 q);  // joins conn_guards_ (lengths conn_len_)
+  double guard_distance(int g1, int g2) const;
   void smooth_path();
 
   GuidanceParams params_;
@@ -100,9 +109,15 @@ class GuidancePlanner {
   std::vector<unsigned char> contains_start_;  // inflated_[k] contains the start
   std::vector<Vec2> nodes_;
   std::vector<int> parent_;                    // union-find over nodes
-  std::vector<int> is_guard_;
+  std::vector<int> guards_;                    // node indices of the guards, in creation order
   std::vector<int> seen_roots_;                // per-sample scratch: components seen
   std::vector<int> seen_guards_;
+  std::vector<double> seen_len_;               // per-sample scratch: distance to each seen guard
+  std::vector<int> conn_guards_;               // guards the next connector joins
+  std::vector<double> conn_len_;
+  std::vector<int> guard_slot_;                // node index → row in guard_dist_ (−1 for connectors)
+  std::vector<double> guard_dist_;             // roadmap distances between guards, (samples+2)² row-major
+  std::size_t stride_ = 0;
   std::vector<Edge> edges_;
   std::vector<double> dist_;
   std::vector<int> prev_;

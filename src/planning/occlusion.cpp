@@ -1,0 +1,114 @@
+// Occluded regions and visibility queries (paper Section IV-A-1); see occlusion.hpp.
+#include "occnav/planning/occlusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace occnav {
+
+TangentLines tangent_lines(Vec2 rel_body, double r) {
+  TangentLines t;
+  t.distance = norm(rel_body);
+  t.bearing = std::atan2(rel_body.y, rel_body.x);  // β
+  if (t.distance <= r + kInsideTolerance) {
+    // Inside (or on) the circle: every direction meets it, no cone.
+    t.robot_inside = true;
+    t.half_angle = 0.5 * kPi;
+    t.length = 0.0;
+  } else {
+    // α = asin(r/d); tangent length √(d² − r²) is the first factor of eq. (centers) at i = 0.
+    t.half_angle = std::asin(std::clamp(r / t.distance, 0.0, 1.0));
+    t.length = std::sqrt(std::max(t.distance * t.distance - r * r, 0.0));
+  }
+  // Tangent line 1 (slope m1) at β + α, line 2 (slope m2) at β − α, eq. (m1/m2) as angles.
+  t.angle[0] = wrap_angle(t.bearing + t.half_angle);
+  t.angle[1] = wrap_angle(t.bearing - t.half_angle);
+  return t;
+}
+
+std::optional<PaperSlopes> paper_slopes(Vec2 rel_body, double r) {
+  const double x = rel_body.x, y = rel_body.y;
+  const double disc = x * x + y * y - r * r;
+  const double den = x * x - r * r;
+  if (disc <= 0.0 || std::abs(den) <= 1e-12) return std::nullopt;
+  const double root = std::sqrt(disc);
+  // eq. (m1/m2)
+  return PaperSlopes{(x * y + r * root) / den, (x * y - r * root) / den};
+}
+
+bool paper_region_contains(const PaperSlopes& m, Vec2 p) {
+  // eq. (occluded region): A·x < 0, A = [−m1 1; m2 −1; −1 0].
+  return (-m.m1 * p.x + p.y < 0.0) && (m.m2 * p.x - p.y < 0.0) && (-p.x < 0.0);
+}
+
+OccludedRegion make_occluded_region(const Pose& robot, const Circle& occluder, int obstacle_index,
+                                    int obstacle_id) {
+  OccludedRegion reg;
+  reg.obstacle_index = obstacle_index;
+  reg.obstacle_id = obstacle_id;
+  reg.occluder = occluder;
+  reg.apex = robot.p;
+  reg.robot_heading = robot.theta;
+  // Tangents in the body frame (x_rel, y_rel), then rotated to the world by R(θ).
+  reg.lines = tangent_lines(to_body(robot, occluder.c), occluder.r);
+  for (int j = 0; j < 2; ++j) {
+    reg.direction[j] = unit(robot.theta + reg.lines.angle[j]);
+    reg.tangent_point[j] = robot.p + reg.direction[j] * reg.lines.length;
+  }
+  return reg;
+}
+
+void select_occluded_regions(const Observation& obs, int max_regions, std::vector<OccludedRegion>& out) {
+  out.clear();
+  if (max_regions <= 0) return;
+  const double half_fov = 0.5 * obs.sensor.fov;
+  for (int k = 0; k < static_cast<int>(obs.obstacles.size()); ++k) {
+    const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
+    OccludedRegion reg = make_occluded_region(obs.pose, o.bound, k, o.id);
+    const TangentLines& t = reg.lines;
+    if (t.robot_inside) continue;                                        // rule (a)
+    if (t.length >= obs.sensor.range) continue;                          // rule (b)
+    if (std::abs(t.bearing) > t.half_angle + half_fov) continue;         // rule (c)
+    out.push_back(reg);
+  }
+  // Nearest first by centre distance; ties by id, then index (deterministic).
+  std::sort(out.begin(), out.end(), [](const OccludedRegion& a, const OccludedRegion& b) {
+    if (a.lines.distance != b.lines.distance) return a.lines.distance < b.lines.distance;
+    if (a.obstacle_id != b.obstacle_id) return a.obstacle_id < b.obstacle_id;
+    return a.obstacle_index < b.obstacle_index;
+  });
+  if (static_cast<int>(out.size()) > max_regions) out.resize(static_cast<std::size_t>(max_regions));
+}
+
+std::vector<OccludedRegion> select_occluded_regions(const Observation& obs, int max_regions) {
+  std::vector<OccludedRegion> out;
+  select_occluded_regions(obs, max_regions, out);
+  return out;
+}
+
+bool point_in_occluded_region(const OccludedRegion& region, Vec2 p_world) {
+  if (region.lines.robot_inside) return false;
+  const Vec2 rel = p_world - region.apex;
+  // Inside the cone between the tangent lines: |ψ − (θ + β)| ≤ α.
+  const double psi = std::atan2(rel.y, rel.x);
+  if (std::abs(wrap_angle(psi - region.robot_heading - region.lines.bearing)) > region.lines.half_angle) return false;
+  // Behind the obstacle: the sight line to the point meets the occluder.
+  return segment_hits_circle(region.apex, p_world, region.occluder);
+}
+
+bool is_point_visible(const Pose& robot, const SensorSpec& sensor, const std::vector<VisibleObstacle>& obstacles,
+                      Vec2 p_world, int ignore_id) {
+  const Vec2 rel = p_world - robot.p;
+  // Range, then field of view around the heading.
+  if (norm(rel) > sensor.range) return false;
+  if (squared_norm(rel) > 0.0 && std::abs(wrap_angle(std::atan2(rel.y, rel.x) - robot.theta)) > 0.5 * sensor.fov)
+    return false;
+  // Sight line blocked by any visible obstacle's bounding circle.
+  for (const VisibleObstacle& o : obstacles) {
+    if (ignore_id >= 0 && o.id == ignore_id) continue;
+    if (segment_hits_circle(robot.p, p_world, o.bound)) return false;
+  }
+  return true;
+}
+
+}  // namespace occnav

@@ -1,0 +1,69 @@
+// Risk regions along the tangent lines of occluded regions (paper Section IV-A-2); see
+// risk_regions.hpp for the speed floor, cap and containment rule.
+#include "occnav/planning/risk_regions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace occnav {
+
+double risk_radius(double dist, double v, double v_obs_max, double r_obs, const RiskRegionParams& params) {
+  // Speed floor in place of v: the printed formula explodes at rest.
+  const double v_eff = std::max(v, params.v_floor);
+  // eq. (risk_radius)
+  return dist / (v_eff + params.sigma) * v_obs_max + r_obs;
+}
+
+void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegion>& regions, double v_obs_max,
+                          const RiskRegionParams& params, std::vector<RiskCircle>& out) {
+  out.clear();
+  const double r_robot = obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0;
+  const double keep_clear = r_robot + params.containment_clearance;
+  const int n_regions = std::min(params.regions, static_cast<int>(regions.size()));
+  for (int k = 0; k < n_regions; ++k) {
+    const OccludedRegion& reg = regions[static_cast<std::size_t>(k)];
+    if (reg.lines.robot_inside) continue;
+    const double r_obs = reg.occluder.r;
+    const double d_risk = params.d_risk > 0.0 ? params.d_risk : r_obs;
+    for (int j = 0; j < 2; ++j) {
+      for (int i = 0; i < params.circles_per_line; ++i) {
+        RiskCircle rc;
+        rc.region = k;
+        rc.obstacle_id = reg.obstacle_id;
+        rc.line = j;
+        rc.index = i;
+        // eq. (centers): (i·d_risk + √(d_obs² − r_obs²)) · R·(unit tangent direction j) + p.
+        const double along = i * d_risk + reg.lines.length;
+        rc.circle.c = reg.apex + reg.direction[j] * along;
+        // eq. (risk_radius), with the speed floor; ‖c − p‖ = along.
+        const double dist = distance(rc.circle.c, reg.apex);
+        rc.paper_radius = risk_radius(dist, obs.v, v_obs_max, r_obs, params);
+        double r = rc.paper_radius;
+        // Cap.
+        if (r > params.r_max) {
+          r = params.r_max;
+          rc.capped = true;
+        }
+        // Containment rule: keep the robot's bounding radius + clearance free at k = 0.
+        const double r_allowed = dist - keep_clear;
+        if (r > r_allowed) {
+          r = r_allowed;
+          rc.shrunk = true;
+        }
+        if (r < params.min_radius) continue;  // nothing meaningful left: drop
+        rc.circle.r = r;
+        out.push_back(rc);
+      }
+    }
+  }
+}
+
+std::vector<RiskCircle> compute_risk_regions(const Observation& obs, double v_obs_max, const RiskRegionParams& params) {
+  std::vector<OccludedRegion> regions;
+  select_occluded_regions(obs, params.regions, regions);
+  std::vector<RiskCircle> out;
+  compute_risk_regions(obs, regions, v_obs_max, params, out);
+  return out;
+}
+
+}  // namespace occnav
