@@ -23,9 +23,10 @@ int obstacle_of(b2Fixture* f) { return static_cast<int>(f->GetUserData().pointer
 b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
 
 // A box polygon with Box2D's skin removed. SetAsBox gives every polygon a radius of
-// b2_polygonRadius (2 cm), and sensor overlap (b2TestOverlap) includes both radii, so contacts
-// would begin while the boxes are still 4 cm apart — more than one physics step at 1.8 m/s. No
-// fixture here is solved (the car is a sensor), so radius 0 is safe and makes overlap exact.
+// b2_polygonRadius (1 cm), and sensor overlap (b2TestOverlap) includes both radii, so contacts
+// would begin while the boxes are still 2 cm apart — more than one physics step at 1.8 m/s and
+// 100 Hz. No fixture here is solved (the car is a sensor), so radius 0 is safe and makes the
+// overlap test exact. Ray casts ignore the radius either way.
 b2PolygonShape exact_box(Vec2 size) {
   b2PolygonShape shape;
   shape.SetAsBox(static_cast<float>(0.5 * size.x), static_cast<float>(0.5 * size.y));

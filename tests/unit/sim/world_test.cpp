@@ -57,8 +57,8 @@ TEST(World, CarAtConstantSpeedHitsBlockWhenGeometrySaysSo) {
 
 TEST(World, GrazingCornerCollidesAndOneCentimetreGapDoesNot) {
   // Car's left edge at y = 0.2. A block with its lower face at 0.15 overlaps it by 5 cm: contact
-  // at the same x as head-on. One with its lower face at 0.21 leaves 1 cm: never (Box2D's 2 cm
-  // polygon skin would report this one).
+  // at the same x as head-on. One with its lower face at 0.21 leaves 1 cm: never (Box2D's default
+  // polygon skins, 1 cm on each box, would report this one).
   {
     Scenario s = base_scenario();
     s.obstacles.push_back(block("overlap", {5.0, 0.9}));
