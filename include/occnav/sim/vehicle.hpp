@@ -27,17 +27,21 @@ class AckermannVehicle {
   // Places the car at rest with its footprint centre at `pose`.
   void reset(const Pose& pose);
   // Sets the command: target speed from v, target steering from ω (both saturated at the limits).
+  // δ comes from the commanded v (the curvature ω/v the planner asked for), not the current speed.
   void set_command(double v_cmd, double omega_cmd);
   // Sets the command directly as speed and steering angle (saturated).
   void set_speed_steer(double v_cmd, double steer_cmd);
-  // Advances by dt seconds: speed toward its target within the accel/decel limits, steering toward
-  // its target within the rate limit, then exact integration of the bicycle arc over dt.
+  // Advances by dt seconds: speed toward its target within the accel/decel limits (max_accel when
+  // |v| grows, max_decel when it shrinks), steering toward its target within the rate limit, then
+  // exact integration of the bicycle arc over dt: distance (v0 + v1)/2·dt (constant acceleration)
+  // on the curvature tan δ1 / L of the step's final steering angle.
   void step(double dt);
 
   const VehicleState& state() const { return state_; }
   // The footprint as an oriented box.
   OrientedBox footprint() const;
-  // Steering angle that yields yaw rate ω at speed v (the guard keeps δ when |v| is tiny).
+  // Steering angle that yields yaw rate ω at speed v, atan(ω·L / v), not yet saturated; when
+  // |v| < 1 mm/s the ratio means nothing and the current angle is returned (held).
   double steer_for(double v, double omega) const;
 
  private:
