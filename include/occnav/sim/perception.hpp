@@ -16,7 +16,9 @@ class Perception {
   // Fills `out` with the visible obstacles seen from `pose`, and `visible[i]` (resized to the
   // obstacle count) with each obstacle's visibility.
   void observe(const Pose& pose, std::vector<VisibleObstacle>& out, std::vector<char>& visible) const;
-  // Visibility of one obstacle from `pose`.
+  // Visibility of one obstacle from `pose`: centre within range and within ±fov/2 of the
+  // heading, and the segment from pose.p to the centre hits this obstacle first. A robot whose
+  // centre is inside the box (in collision) sees it.
   bool is_visible(const Pose& pose, int obstacle) const;
 
  private:
