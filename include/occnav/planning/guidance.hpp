@@ -31,8 +31,13 @@
 //   goal not connected after all samples. The path is then the straight segment robot → goal and
 //   the guidance point is taken on it the same way.
 //
-// Workspace: all buffers are members sized at construction (samples + 2 nodes), so after the
-// first call plan() does not allocate unless the obstacle count grows beyond what was seen.
+// Workspace: all buffers are members sized at construction (samples + 2 nodes, and a
+// (samples + 2)² table of guard-to-guard roadmap distances, ≈ 330 kB at 200 samples), so plan()
+// does not allocate unless there are more than 64 obstacles or a path needs more than 256
+// resampled points (then a buffer grows once and is reused).
+//
+// Cost: about 60 µs mean, 160 µs max, for 20 random obstacles and 200 samples (-O2, this
+// machine, a throwaway timing loop; the Google Benchmark belongs in tests/bench/).
 #pragma once
 
 #include <cstdint>
