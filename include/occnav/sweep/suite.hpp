@@ -1,0 +1,110 @@
+// Suites: a YAML file naming planners, scenarios (files and/or generated families), seeds, a
+// parameter grid and per-planner fixed overrides. Its cases are the cross product
+//   scenarios × planners × grid points × seeds,
+// each with a stable id: a hash of the canonical text of its full resolved configuration
+// (scenario content hash, planner, resolved parameters, seed). Loading is strict like scenarios:
+// unknown keys, wrong types and absurd sizes are InputErrors naming file, line, key and value.
+//
+//   name: paper-table2
+//   planners: [cmpc]
+//   scenarios:
+//     - file: ../paper.yaml
+//     - generate: {family: corridor, count: 100, first_seed: 1, params: {length: 30, movers: 2}}
+//   seeds: [1]                          # or {from: 1, to: 10}
+//   grid:
+//     planner.consensus_steps: [0, 4, 8, 20]
+//   planner_params:
+//     cmpc0: {executed_branch: conservative}
+//   wall_clock_limit: 120               # s per episode, 0 = none
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "occnav/planning/params.hpp"
+#include "occnav/scenario/scenario.hpp"
+#include "occnav/sweep/generator.hpp"
+
+namespace occnav {
+
+// Limits that keep a suite from exhausting memory or time.
+inline constexpr std::size_t kMaxSuitePlanners = 64;
+inline constexpr std::size_t kMaxSuiteScenarioFiles = 10000;
+inline constexpr std::uint64_t kMaxGeneratedScenes = 100000;
+inline constexpr std::uint64_t kMaxSuiteSeeds = 100000;
+inline constexpr std::size_t kMaxGridKeys = 8;
+inline constexpr std::size_t kMaxGridValues = 1000;   // per key
+inline constexpr std::uint64_t kMaxSuiteCases = 1000000;
+
+struct ScenarioSource {
+  enum class Kind { kFile, kGenerated };
+  Kind kind = Kind::kFile;
+  std::string file;                 // resolved path (kFile)
+  std::string family = "corridor";  // generated family label (kGenerated)
+  CorridorParams params;            // generator parameters (kGenerated)
+  std::uint64_t first_seed = 1;     // generator seeds first_seed .. first_seed + count − 1
+  std::uint64_t count = 0;
+  SourceLocation where;
+};
+
+struct GridAxis {
+  std::string key;                  // planner parameter key (without "planner.")
+  std::vector<std::string> values;  // as text, in file order
+  SourceLocation where;
+};
+
+struct Suite {
+  std::string name;
+  std::string file;                 // where it was loaded from ("" for an in-memory suite)
+  std::vector<std::string> planners;
+  std::vector<ScenarioSource> scenarios;
+  std::vector<std::uint64_t> seeds{1};
+  std::vector<GridAxis> grid;
+  // Fixed overrides per planner name ("*": every planner that has the key), as KEY=VALUE text.
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> planner_params;
+  double wall_clock_limit_s = 0.0;  // per episode, 0 = none
+};
+
+// One episode to run.
+struct SweepCase {
+  std::size_t index = 0;                   // position in the suite's case order
+  std::string id;                          // stable hash of the resolved configuration (16 hex)
+  std::string planner;
+  std::shared_ptr<const Scenario> scenario;
+  std::string scenario_hash;               // content hash of the scenario (16 hex)
+  std::string family;                      // "corridor" for generated ones, else the scenario name
+  std::uint64_t seed = 1;
+  std::vector<std::pair<std::string, std::string>> overrides;  // fixed + grid, KEY=VALUE text
+  std::vector<std::pair<std::string, std::string>> grid_point; // the grid part only
+  ParamSet params;                         // resolved planner parameters
+  double wall_clock_limit_s = 0.0;
+};
+
+// Loads a suite file; scenario file paths are resolved relative to the suite's folder.
+Suite load_suite_file(const std::string& path);
+Suite load_suite_text(const std::string& yaml_text, const std::string& file_name);
+
+// The cases in a fixed order: scenario sources in file order (generated seeds ascending), then
+// planners in suite order, then grid points (first key slowest), then seeds. Loads every
+// scenario file and generates every scene; InputError on unknown planners or parameters, or when
+// the product exceeds kMaxSuiteCases.
+std::vector<SweepCase> expand_suite(const Suite& suite);
+
+// The suite's identity: a hash of its cases' ids in order (shards of one suite share it).
+std::string suite_hash(const std::vector<SweepCase>& cases);
+
+// Canonical text of a case's configuration (what its id hashes).
+std::string case_canonical_text(const SweepCase& c);
+
+// Content hash of a scenario (of its canonical YAML form), 16 hex digits.
+std::string scenario_content_hash(const Scenario& s);
+
+// Keeps only the planners that are registered; returns the names it removed.
+std::vector<std::string> drop_unregistered_planners(Suite& suite);
+// Caps every generated source at `count` scenes (for quick runs).
+void limit_generated(Suite& suite, std::uint64_t count);
+
+}  // namespace occnav

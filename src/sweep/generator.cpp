@@ -1,0 +1,327 @@
+#include "occnav/sweep/generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
+
+#include "occnav/core/rng.hpp"
+#include "occnav/scenario/loader.hpp"
+
+namespace occnav {
+
+namespace {
+
+constexpr int kMaxSceneAttempts = 400;   // whole-scene retries before giving up
+constexpr int kMaxBlockAttempts = 60;    // placement tries per block
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+double parse_number(const std::string& key, const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
+    throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not a finite number");
+  return v;
+}
+
+void check_range(const std::string& key, double v, double lo, double hi, const std::string& where) {
+  if (!(v >= lo && v <= hi))
+    throw InputError(where + ": generator parameter '" + key + "': value " + fmt(v) + " out of range [" +
+                     fmt(lo) + ", " + fmt(hi) + "]");
+}
+
+// True when `box` keeps at least `gap` from every box in `others`.
+bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap) {
+  for (const auto& o : others)
+    if (box_distance(box, o.box) < gap) return false;
+  return true;
+}
+
+ObstacleSpec make_block(const std::string& name, Vec2 c, double edge, std::size_t index) {
+  ObstacleSpec o;
+  o.name = name;
+  o.box = OrientedBox{c, {edge, edge}, 0.0};
+  o.where.file = "<generated>";
+  o.where.key_path = "obstacles[" + std::to_string(index) + "]";
+  return o;
+}
+
+// One placement attempt; false when this attempt's random draws do not give a valid scene.
+bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
+  const double half_w = 0.5 * p.width;
+  const double hb = 0.5 * p.block;
+  const double x_lo = s.robot.start.p.x + p.start_clear + hb;
+  const double x_hi = s.robot.goal.x - p.goal_clear - hb;
+  const double y_lim = half_w - hb;          // block centres stay inside the corridor
+  if (x_hi <= x_lo || y_lim < 0.0) return false;
+  std::vector<ObstacleSpec> statics, movers;
+
+  // Movers first, each with an occluder on the sight line from the start: the ray from the start
+  // to the mover's centre then meets the occluder first (Assumption 1: hidden).
+  const double y_m_lo = std::min(hb + s.robot.width, y_lim);
+  const double y_m_hi = std::max(y_m_lo, std::min(y_lim, hb + p.trigger - 0.1));  // the robot on the route triggers it
+  for (int m = 0; m < p.movers; ++m) {
+    bool placed = false;
+    for (int k = 0; k < kMaxBlockAttempts && !placed; ++k) {
+      const double side = rng.uniform() < 0.5 ? 1.0 : -1.0;
+      const Vec2 c_m{rng.uniform(x_lo + 2.0 * p.block, x_hi), side * rng.uniform(y_m_lo, y_m_hi)};
+      const Vec2 ray = c_m - s.robot.start.p;
+      const double back = rng.uniform(1.3 * p.block + p.gap, 2.0 * p.block + p.gap);
+      if (norm(ray) <= back + p.start_clear) continue;
+      const Vec2 c_o = c_m - ray * (back / norm(ray));
+      if (c_o.x < x_lo || std::abs(c_o.y) > y_lim) continue;
+      ObstacleSpec occluder = make_block("", c_o, p.block, 0);
+      ObstacleSpec mover = make_block("", c_m, p.block, 0);
+      if (box_distance(occluder.box, mover.box) < p.gap) continue;
+      if (!clear_of(occluder.box, statics, p.gap) || !clear_of(occluder.box, movers, p.gap)) continue;
+      if (!clear_of(mover.box, statics, p.gap) || !clear_of(mover.box, movers, p.gap)) continue;
+      // The mover crosses the route and stops beyond it on the other side.
+      LateralMotion motion;
+      motion.trigger_distance = p.trigger;
+      const double speed = rng.uniform(p.speed_min, std::nextafter(p.speed_max, 1e300));
+      motion.velocity = -side * std::min(speed, p.speed_max);
+      motion.travel = std::abs(c_m.y) + p.block + 0.5;
+      // Its swept box must stay clear of every block placed so far (and inside the corridor).
+      const double y_end = c_m.y - side * motion.travel;
+      if (std::abs(y_end) > y_lim) motion.travel = std::abs(c_m.y) + y_lim;
+      const double y_stop = c_m.y - side * motion.travel;
+      OrientedBox swept{{c_m.x, 0.5 * (c_m.y + y_stop)}, {p.block, p.block + motion.travel}, 0.0};
+      if (!clear_of(swept, statics, p.gap) || box_distance(swept, occluder.box) < p.gap) continue;
+      bool swept_clear = true;
+      for (const auto& other : movers) {
+        const double ys = other.box.c.y + other.motion->velocity / std::abs(other.motion->velocity) *
+                                              other.motion->travel;
+        OrientedBox os{{other.box.c.x, 0.5 * (other.box.c.y + ys)},
+                       {p.block, p.block + other.motion->travel}, 0.0};
+        if (box_distance(os, swept) < p.gap || box_distance(os, occluder.box) < p.gap) swept_clear = false;
+      }
+      if (!swept_clear) continue;
+      mover.motion = motion;
+      statics.push_back(occluder);
+      movers.push_back(mover);
+      placed = true;
+    }
+    if (!placed) return false;
+  }
+
+  // Further static blocks, uniformly in the obstacle zone, up to the requested density; a block
+  // that finds no room after its tries is left out (the density is an upper bound).
+  const double zone_area = (x_hi - x_lo + p.block) * p.width;
+  const int wanted = static_cast<int>(std::lround(p.density * zone_area / (p.block * p.block)));
+  std::vector<OrientedBox> mover_sweeps;
+  for (const auto& m : movers) {
+    const double ys = m.box.c.y + (m.motion->velocity > 0 ? 1.0 : -1.0) * m.motion->travel;
+    mover_sweeps.push_back({{m.box.c.x, 0.5 * (m.box.c.y + ys)}, {p.block, p.block + m.motion->travel}, 0.0});
+  }
+  for (int b = static_cast<int>(statics.size()); b < wanted; ++b) {
+    for (int k = 0; k < kMaxBlockAttempts; ++k) {
+      const Vec2 c{rng.uniform(x_lo, x_hi), rng.uniform(-y_lim, y_lim)};
+      ObstacleSpec block = make_block("", c, p.block, 0);
+      if (!clear_of(block.box, statics, p.gap) || !clear_of(block.box, movers, p.gap)) continue;
+      bool ok = true;
+      for (const auto& sw : mover_sweeps) ok = ok && box_distance(sw, block.box) >= p.gap;
+      if (!ok) continue;
+      statics.push_back(block);
+      break;
+    }
+  }
+
+  // Name the obstacles in a fixed order: blocks by x, then movers by x.
+  auto by_x = [](const ObstacleSpec& a, const ObstacleSpec& b) {
+    return a.box.c.x != b.box.c.x ? a.box.c.x < b.box.c.x : a.box.c.y < b.box.c.y;
+  };
+  std::sort(statics.begin(), statics.end(), by_x);
+  std::sort(movers.begin(), movers.end(), by_x);
+  s.obstacles.clear();
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    statics[i].name = "block-" + std::to_string(i + 1);
+    s.obstacles.push_back(statics[i]);
+  }
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    movers[i].name = "mover-" + std::to_string(i + 1);
+    s.obstacles.push_back(movers[i]);
+  }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    s.obstacles[i].where.key_path = "obstacles[" + std::to_string(i) + "]";
+  if (p.walls) {
+    for (double side : {1.0, -1.0}) {
+      ObstacleSpec wall;
+      wall.name = side > 0 ? "wall-left" : "wall-right";
+      wall.box = OrientedBox{{0.5 * p.length, side * (half_w + 0.1)}, {p.length, 0.2}, 0.0};
+      wall.where.file = "<generated>";
+      wall.where.key_path = "obstacles[" + std::to_string(s.obstacles.size()) + "]";
+      s.obstacles.push_back(wall);
+    }
+  }
+
+  // The guarantees: a passage at the start, every mover hidden from the start pose.
+  if (!passage_exists(s, 0.0, p.length, -half_w, half_w)) return false;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    if (s.obstacles[i].motion && !occluded_from(s, s.robot.start, static_cast<int>(i))) return false;
+  return true;
+}
+
+}  // namespace
+
+void CorridorParams::set(const std::string& key, const std::string& text, const std::string& where) {
+  if (key == "walls") {
+    if (text == "true" || text == "1") walls = true;
+    else if (text == "false" || text == "0") walls = false;
+    else throw InputError(where + ": generator parameter 'walls': '" + text + "' is not true or false");
+    return;
+  }
+  const double v = parse_number(key, text, where);
+  if (key == "length") { check_range(key, v, 10.0, 500.0, where); length = v; }
+  else if (key == "width") { check_range(key, v, 3.0, 50.0, where); width = v; }
+  else if (key == "density") { check_range(key, v, 0.0, 0.6, where); density = v; }
+  else if (key == "movers") {
+    check_range(key, v, 0.0, 50.0, where);
+    if (v != std::floor(v)) throw InputError(where + ": generator parameter 'movers': '" + text + "' is not an integer");
+    movers = static_cast<int>(v);
+  }
+  else if (key == "speed_min") { check_range(key, v, 0.0, 5.0, where); speed_min = v; }
+  else if (key == "speed_max") { check_range(key, v, 0.0, 5.0, where); speed_max = v; }
+  else if (key == "trigger") { check_range(key, v, 0.0, 20.0, where); trigger = v; }
+  else if (key == "block") { check_range(key, v, 0.2, 5.0, where); block = v; }
+  else if (key == "start_clear") { check_range(key, v, 1.0, 100.0, where); start_clear = v; }
+  else if (key == "goal_clear") { check_range(key, v, 1.0, 100.0, where); goal_clear = v; }
+  else if (key == "gap") { check_range(key, v, 0.0, 5.0, where); gap = v; }
+  else if (key == "time_limit") { check_range(key, v, 0.0, 3600.0, where); time_limit = v; }
+  else
+    throw InputError(where + ": unknown generator parameter '" + key +
+                     "' (known: length, width, density, movers, speed_min, speed_max, trigger, block, "
+                     "start_clear, goal_clear, gap, time_limit, walls)");
+}
+
+void CorridorParams::validate(const std::string& where) const {
+  if (speed_min > speed_max)
+    throw InputError(where + ": generator parameters: speed_min " + fmt(speed_min) + " exceeds speed_max " +
+                     fmt(speed_max));
+  if (movers > 0 && speed_max <= 0.0)
+    throw InputError(where + ": generator parameters: movers need speed_max > 0");
+  if (start_clear + goal_clear + 4.0 * block > length - 2.0)
+    throw InputError(where + ": generator parameters: length " + fmt(length) +
+                     " m leaves no obstacle zone after start_clear and goal_clear");
+  if (width < 2.0 * block)
+    throw InputError(where + ": generator parameters: width " + fmt(width) + " m is less than two blocks");
+}
+
+std::vector<std::pair<std::string, std::string>> CorridorParams::items() const {
+  return {{"length", fmt(length)},        {"width", fmt(width)},       {"density", fmt(density)},
+          {"movers", fmt(movers)},        {"speed_min", fmt(speed_min)}, {"speed_max", fmt(speed_max)},
+          {"trigger", fmt(trigger)},      {"block", fmt(block)},       {"start_clear", fmt(start_clear)},
+          {"goal_clear", fmt(goal_clear)}, {"gap", fmt(gap)},          {"time_limit", fmt(time_limit)},
+          {"walls", walls ? "true" : "false"}};
+}
+
+Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
+  params.validate();
+  Scenario s;
+  s.name = "corridor-" + std::to_string(seed);
+  s.robot.start = Pose{{1.0, 0.0}, 0.0};
+  s.robot.goal = Vec2{params.length - 1.0, 0.0};
+  s.reference_path = {s.robot.start.p, s.robot.goal};
+  s.default_obstacle_size = {params.block, params.block};
+  s.sim.time_limit = params.time_limit > 0.0 ? params.time_limit
+                                             : std::ceil(2.5 * params.length / s.robot.v_ref + 10.0);
+  s.seed = seed;
+  // Attempt k draws from its own stream, so the result depends on (params, seed) only.
+  for (int attempt = 0; attempt < kMaxSceneAttempts; ++attempt) {
+    Rng rng(derive_seed(seed, static_cast<std::uint64_t>(attempt)));
+    if (!try_place(params, rng, s)) continue;
+    try {
+      validate_scenario(s);
+    } catch (const InputError&) {
+      continue;
+    }
+    return s;
+  }
+  throw InputError("generator: no valid corridor scene for seed " + std::to_string(seed) + " after " +
+                   std::to_string(kMaxSceneAttempts) +
+                   " attempts (lower density or movers, or widen the corridor)");
+}
+
+double segment_box_entry(Vec2 a, Vec2 b, const OrientedBox& box) {
+  // Slab test in the box frame.
+  const Vec2 pa = rotate(a - box.c, -box.yaw), pb = rotate(b - box.c, -box.yaw);
+  const Vec2 d = pb - pa, h = box.half();
+  double t0 = 0.0, t1 = 1.0;
+  const double p[2] = {pa.x, pa.y}, dd[2] = {d.x, d.y}, hh[2] = {h.x, h.y};
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(dd[k]) < 1e-15) {
+      if (std::abs(p[k]) > hh[k]) return -1.0;
+      continue;
+    }
+    double ta = (-hh[k] - p[k]) / dd[k], tb = (hh[k] - p[k]) / dd[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return -1.0;
+  }
+  return t0;
+}
+
+bool occluded_from(const Scenario& s, const Pose& pose, int i) {
+  const Vec2 target = s.obstacles[static_cast<std::size_t>(i)].box.c;
+  const double own = segment_box_entry(pose.p, target, s.obstacles[static_cast<std::size_t>(i)].box);
+  for (std::size_t j = 0; j < s.obstacles.size(); ++j) {
+    if (static_cast<int>(j) == i) continue;
+    const double f = segment_box_entry(pose.p, target, s.obstacles[j].box);
+    if (f >= 0.0 && f <= own) return true;
+  }
+  return false;
+}
+
+bool passage_exists(const Scenario& s, double x0, double x1, double y0, double y1, double resolution) {
+  const double inflate = 0.5 * s.robot.width;
+  const int nx = static_cast<int>(std::ceil((x1 - x0) / resolution));
+  const int ny = static_cast<int>(std::ceil((y1 - y0) / resolution));
+  if (nx <= 0 || ny <= 0 || static_cast<long long>(nx) * ny > 50'000'000LL)
+    throw InputError("passage check: grid of " + std::to_string(nx) + " x " + std::to_string(ny) +
+                     " cells is empty or too large");
+  auto centre = [&](int ix, int iy) { return Vec2{x0 + (ix + 0.5) * resolution, y0 + (iy + 0.5) * resolution}; };
+  // Occupancy: obstacles and the corridor's edges, inflated by the robot's half-width.
+  std::vector<char> blocked(static_cast<std::size_t>(nx) * ny, 0);
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy) {
+      const Vec2 c = centre(ix, iy);
+      bool b = c.y - y0 < inflate || y1 - c.y < inflate;
+      for (std::size_t k = 0; k < s.obstacles.size() && !b; ++k) b = s.obstacles[k].box.distance_to(c) < inflate;
+      blocked[static_cast<std::size_t>(ix) * ny + iy] = b;
+    }
+  auto cell_of = [&](Vec2 p, int& ix, int& iy) {
+    ix = static_cast<int>(std::floor((p.x - x0) / resolution));
+    iy = static_cast<int>(std::floor((p.y - y0) / resolution));
+    return ix >= 0 && ix < nx && iy >= 0 && iy < ny;
+  };
+  int sx, sy, gx, gy;
+  if (!cell_of(s.robot.start.p, sx, sy) || !cell_of(s.robot.goal, gx, gy)) return false;
+  if (blocked[static_cast<std::size_t>(sx) * ny + sy] || blocked[static_cast<std::size_t>(gx) * ny + gy]) return false;
+  // Breadth-first search, 4-connected.
+  std::vector<char> seen(blocked.size(), 0);
+  std::deque<std::pair<int, int>> queue{{sx, sy}};
+  seen[static_cast<std::size_t>(sx) * ny + sy] = 1;
+  const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+  while (!queue.empty()) {
+    const auto [cx, cy] = queue.front();
+    queue.pop_front();
+    if (cx == gx && cy == gy) return true;
+    for (int k = 0; k < 4; ++k) {
+      const int ax = cx + dx[k], ay = cy + dy[k];
+      if (ax < 0 || ax >= nx || ay < 0 || ay >= ny) continue;
+      const std::size_t idx = static_cast<std::size_t>(ax) * ny + ay;
+      if (blocked[idx] || seen[idx]) continue;
+      seen[idx] = 1;
+      queue.emplace_back(ax, ay);
+    }
+  }
+  return false;
+}
+
+}  // namespace occnav

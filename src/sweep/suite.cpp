@@ -1,0 +1,304 @@
+#include "occnav/sweep/suite.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "occnav/planning/registry.hpp"
+#include "occnav/scenario/loader.hpp"
+#include "occnav/scenario/yaml_reader.hpp"
+#include "occnav/sweep/hash.hpp"
+
+namespace occnav {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A parameter value as KEY=VALUE text: scalars as written, lists in flow form "[a, b]".
+std::string value_text(const YamlValue& v) {
+  if (v.is_sequence()) {
+    std::string s = "[";
+    for (const auto& e : v.elements(0, 100000)) s += (s.size() > 1 ? ", " : "") + value_text(e);
+    return s + "]";
+  }
+  if (v.is_map()) v.fail("expected a number, a string or a list, got a map");
+  if (v.is_null()) v.fail("expected a value, got null");
+  return v.as_string(4096, false);
+}
+
+std::vector<std::uint64_t> read_seeds(const YamlValue& v) {
+  std::vector<std::uint64_t> seeds;
+  if (v.is_sequence()) {
+    const auto elems = v.elements(1, kMaxSuiteSeeds);
+    for (const auto& e : elems) seeds.push_back(e.as_uint64());
+  } else if (v.is_map()) {
+    v.check_keys({"from", "to"});
+    const YamlValue from_v = v.require("from"), to_v = v.require("to");
+    const std::uint64_t from = from_v.as_uint64(), to = to_v.as_uint64();
+    if (to < from) to_v.fail("seed range ends (" + to_v.text() + ") before it starts (" + from_v.text() + ")");
+    if (to - from >= kMaxSuiteSeeds)
+      to_v.fail("seed range of " + std::to_string(to - from + 1) + " seeds exceeds the limit of " +
+                std::to_string(kMaxSuiteSeeds));
+    for (std::uint64_t s = from;; ++s) {
+      seeds.push_back(s);
+      if (s == to) break;
+    }
+  } else {
+    seeds.push_back(v.as_uint64());
+  }
+  std::set<std::uint64_t> unique(seeds.begin(), seeds.end());
+  if (unique.size() != seeds.size()) v.fail("seeds repeat a value");
+  return seeds;
+}
+
+ScenarioSource read_source(const YamlValue& v, const fs::path& base) {
+  ScenarioSource src;
+  src.where = v.where();
+  if (v.is_scalar()) {  // a bare path
+    src.kind = ScenarioSource::Kind::kFile;
+    const fs::path p = v.as_string();
+    src.file = (p.is_absolute() ? p : base / p).lexically_normal().string();
+    return src;
+  }
+  v.expect_map();
+  v.check_keys({"file", "generate"});
+  if (auto f = v.find("file")) {
+    if (v.find("generate")) v.fail("a scenario entry has either 'file' or 'generate', not both");
+    src.kind = ScenarioSource::Kind::kFile;
+    const fs::path p = f->as_string();
+    src.file = (p.is_absolute() ? p : base / p).lexically_normal().string();
+    src.where = f->where();
+    return src;
+  }
+  const YamlValue g = v.require("generate");
+  g.expect_map();
+  g.check_keys({"family", "count", "first_seed", "seeds", "params"});
+  src.kind = ScenarioSource::Kind::kGenerated;
+  src.where = g.where();
+  if (auto fam = g.find("family")) {
+    src.family = fam->as_string(64);
+    if (src.family != "corridor") fam->fail("unknown generator family " + fam->text() + " (known: corridor)");
+  }
+  if (auto s = g.find("seeds")) {
+    if (g.find("count") || g.find("first_seed")) s->fail("give either 'seeds' or 'count'/'first_seed', not both");
+    s->expect_map();
+    s->check_keys({"from", "to"});
+    const std::uint64_t from = s->require("from").as_uint64(), to = s->require("to").as_uint64();
+    if (to < from) s->require("to").fail("seed range ends before it starts");
+    if (to - from >= kMaxGeneratedScenes)
+      s->fail("generates " + std::to_string(to - from + 1) + " scenes; the limit is " +
+              std::to_string(kMaxGeneratedScenes));
+    src.first_seed = from;
+    src.count = to - from + 1;
+  } else {
+    src.count = static_cast<std::uint64_t>(g.require("count").as_int(1, static_cast<std::int64_t>(kMaxGeneratedScenes)));
+    if (auto fs_v = g.find("first_seed")) src.first_seed = fs_v->as_uint64();
+    if (src.first_seed > UINT64_MAX - src.count) g.fail("seed range overflows");
+  }
+  if (auto params = g.find("params")) {
+    params->expect_map();
+    for (const auto& [key, val] : params->entries()) src.params.set(key, value_text(val), val.where().describe());
+    src.params.validate(params->where().describe());
+  }
+  return src;
+}
+
+}  // namespace
+
+Suite load_suite_text(const std::string& yaml_text, const std::string& file_name) {
+  const YamlDocument doc = parse_yaml_text(yaml_text, file_name);
+  const YamlValue root = doc.root();
+  root.expect_map();
+  root.check_keys({"name", "description", "planners", "scenarios", "seeds", "grid", "planner_params",
+                   "wall_clock_limit"});
+  Suite suite;
+  suite.file = file_name;
+  suite.name = root.require("name").as_string(128);
+  const fs::path base = fs::path(file_name).parent_path();
+
+  // Planners: names checked against the registry when expanded (so a suite can be read before
+  // every planner exists, and `reproduce` can say which are missing).
+  const YamlValue planners = root.require("planners");
+  for (const auto& p : planners.elements(1, kMaxSuitePlanners)) {
+    const std::string name = p.as_string(64);
+    if (std::find(suite.planners.begin(), suite.planners.end(), name) != suite.planners.end())
+      p.fail("planner '" + name + "' is listed twice");
+    suite.planners.push_back(name);
+  }
+
+  const YamlValue scenarios = root.require("scenarios");
+  for (const auto& e : scenarios.elements(1, kMaxSuiteScenarioFiles)) suite.scenarios.push_back(read_source(e, base));
+
+  if (auto s = root.find("seeds")) suite.seeds = read_seeds(*s);
+
+  if (auto g = root.find("grid")) {
+    g->expect_map();
+    const auto entries = g->entries();
+    if (entries.size() > kMaxGridKeys)
+      g->fail("grid has " + std::to_string(entries.size()) + " keys; the limit is " + std::to_string(kMaxGridKeys));
+    for (const auto& [key, val] : entries) {
+      GridAxis axis;
+      axis.where = val.where();
+      if (key.rfind("planner.", 0) != 0 || key.size() <= 8)
+        val.fail("grid key '" + key + "' must name a planner parameter as planner.KEY");
+      axis.key = key.substr(8);
+      if (!val.is_sequence()) val.fail("grid values must be a list, got " + val.kind_name() + " " + val.text());
+      for (const auto& x : val.elements(1, kMaxGridValues)) axis.values.push_back(value_text(x));
+      std::set<std::string> unique(axis.values.begin(), axis.values.end());
+      if (unique.size() != axis.values.size()) val.fail("grid values repeat");
+      suite.grid.push_back(axis);
+    }
+  }
+
+  if (auto pp = root.find("planner_params")) {
+    pp->expect_map();
+    for (const auto& [planner, params] : pp->entries()) {
+      params.expect_map();
+      std::vector<std::pair<std::string, std::string>> kv;
+      for (const auto& [key, val] : params.entries()) {
+        for (const auto& axis : suite.grid)
+          if (axis.key == key) val.fail("parameter '" + key + "' is both fixed here and a grid key");
+        kv.emplace_back(key, value_text(val));
+      }
+      suite.planner_params.emplace_back(planner, kv);
+    }
+  }
+
+  if (auto w = root.find("wall_clock_limit")) suite.wall_clock_limit_s = w->as_double(NumberRange::non_negative(86400.0, "s"));
+  return suite;
+}
+
+Suite load_suite_file(const std::string& path) { return load_suite_text(read_input_file(path), path); }
+
+std::string scenario_content_hash(const Scenario& s) { return hash_hex(content_hash(scenario_to_yaml(s))); }
+
+std::string case_canonical_text(const SweepCase& c) {
+  std::string t = "occnav-case/1\nscenario=" + c.scenario_hash + "\nplanner=" + c.planner +
+                  "\nseed=" + std::to_string(c.seed) + "\n";
+  for (const auto& [k, v] : c.params.values()) t += "param." + k + "=" + to_text(v) + "\n";
+  return t;
+}
+
+std::string suite_hash(const std::vector<SweepCase>& cases) {
+  std::string t = "occnav-suite/1\n";
+  for (const auto& c : cases) t += c.id + "\n";
+  return hash_hex(content_hash(t));
+}
+
+std::vector<SweepCase> expand_suite(const Suite& suite) {
+  // Count first, so an absurd product fails before anything is loaded or generated.
+  double n_scen = 0.0;
+  for (const auto& s : suite.scenarios) n_scen += s.kind == ScenarioSource::Kind::kFile ? 1.0 : double(s.count);
+  double n_grid = 1.0;
+  for (const auto& a : suite.grid) n_grid *= double(a.values.size());
+  const double total = n_scen * double(suite.planners.size()) * n_grid * double(suite.seeds.size());
+  if (total > double(kMaxSuiteCases))
+    throw InputError(suite.file + ": suite '" + suite.name + "' expands to " + format_number(total) +
+                     " cases; the limit is " + std::to_string(kMaxSuiteCases));
+  for (const auto& name : suite.planners) {
+    try {
+      find_planner(name);
+    } catch (const InputError& e) {
+      throw InputError(suite.file + ": key 'planners': " + e.what());
+    }
+  }
+
+  // Scenarios, in source order.
+  struct Loaded {
+    std::shared_ptr<const Scenario> scenario;
+    std::string hash, family;
+  };
+  std::vector<Loaded> scenes;
+  for (const auto& src : suite.scenarios) {
+    if (src.kind == ScenarioSource::Kind::kFile) {
+      auto s = std::make_shared<Scenario>(load_scenario_file(src.file));
+      scenes.push_back({s, scenario_content_hash(*s), s->name});
+    } else {
+      for (std::uint64_t k = 0; k < src.count; ++k) {
+        Scenario s;
+        try {
+          s = generate_corridor(src.params, src.first_seed + k);
+        } catch (const InputError& e) {
+          throw InputError(src.where, e.what());
+        }
+        auto p = std::make_shared<Scenario>(std::move(s));
+        scenes.push_back({p, scenario_content_hash(*p), src.family});
+      }
+    }
+  }
+
+  // Grid points, first key slowest.
+  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
+  for (const auto& axis : suite.grid) {
+    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    for (const auto& p : points)
+      for (const auto& v : axis.values) {
+        auto q = p;
+        q.emplace_back(axis.key, v);
+        next.push_back(std::move(q));
+      }
+    points = std::move(next);
+  }
+
+  std::vector<SweepCase> cases;
+  cases.reserve(static_cast<std::size_t>(total));
+  std::set<std::string> ids;
+  for (const auto& scene : scenes)
+    for (const auto& planner : suite.planners) {
+      // Fixed overrides: "*" for the keys this planner has, then its own.
+      const ParamSet defaults(find_planner(planner).declare());
+      std::vector<std::pair<std::string, std::string>> fixed;
+      for (const auto& [who, kv] : suite.planner_params)
+        if (who == "*")
+          for (const auto& [k, v] : kv)
+            if (defaults.has(k)) fixed.emplace_back(k, v);
+      for (const auto& [who, kv] : suite.planner_params)
+        if (who == planner) fixed.insert(fixed.end(), kv.begin(), kv.end());
+      for (const auto& point : points)
+        for (std::uint64_t seed : suite.seeds) {
+          SweepCase c;
+          c.index = cases.size();
+          c.planner = planner;
+          c.scenario = scene.scenario;
+          c.scenario_hash = scene.hash;
+          c.family = scene.family;
+          c.seed = seed;
+          c.overrides = fixed;
+          c.overrides.insert(c.overrides.end(), point.begin(), point.end());
+          c.grid_point = point;
+          c.wall_clock_limit_s = suite.wall_clock_limit_s;
+          try {
+            c.params = resolve_params(planner, *scene.scenario, c.overrides);
+          } catch (const InputError& e) {
+            throw InputError(suite.file + ": planner '" + planner + "' on scenario '" + scene.scenario->name +
+                             "': " + e.what());
+          }
+          c.id = hash_hex(content_hash(case_canonical_text(c)));
+          if (!ids.insert(c.id).second)
+            throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + planner +
+                             "', scenario '" + scene.scenario->name + "', seed " + std::to_string(seed) +
+                             "); remove the duplicate scenario or grid value");
+          cases.push_back(std::move(c));
+        }
+    }
+  return cases;
+}
+
+std::vector<std::string> drop_unregistered_planners(Suite& suite) {
+  std::vector<std::string> removed, kept;
+  for (const auto& p : suite.planners) {
+    bool known = false;
+    for (const auto& info : planner_registry()) known = known || info.name == p;
+    (known ? kept : removed).push_back(p);
+  }
+  suite.planners = kept;
+  return removed;
+}
+
+void limit_generated(Suite& suite, std::uint64_t count) {
+  for (auto& s : suite.scenarios)
+    if (s.kind == ScenarioSource::Kind::kGenerated) s.count = std::min(s.count, count);
+}
+
+}  // namespace occnav

@@ -1,0 +1,241 @@
+#include "occnav/sweep/sweep.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "occnav/episode/result_io.hpp"
+
+namespace occnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Output of a program run with an argument vector (no shell); empty when it fails.
+std::string run_program(const std::vector<std::string>& argv, bool& ok) {
+  ok = false;
+  int fd[2];
+  if (pipe(fd) != 0) return "";
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    return "";
+  }
+  if (pid == 0) {
+    dup2(fd[1], STDOUT_FILENO);
+    std::FILE* devnull = std::fopen("/dev/null", "w");
+    if (devnull) dup2(fileno(devnull), STDERR_FILENO);
+    close(fd[0]);
+    close(fd[1]);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return out;
+}
+
+std::string ordered_params_text(const ParamSet& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : p.values()) {
+    if (const double* d = std::get_if<double>(&v)) j[k] = *d;
+    else if (const auto* l = std::get_if<std::vector<double>>(&v)) j[k] = *l;
+    else j[k] = std::get<std::string>(v);
+  }
+  return j.dump();
+}
+
+std::string grid_text(const SweepCase& c) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : c.grid_point) j[k] = v;
+  return j.dump();
+}
+
+EpisodeRow base_row(const SweepCase& c, double wall_s, const std::string& started_at) {
+  EpisodeRow row;
+  row.case_id = c.id;
+  row.case_index = static_cast<std::int64_t>(c.index);
+  row.planner = c.planner;
+  row.scenario = c.scenario->name;
+  row.family = c.family;
+  row.scenario_hash = c.scenario_hash;
+  row.seed = c.seed;
+  row.params_json = ordered_params_text(c.params);
+  row.grid_json = grid_text(c);
+  row.wall_s = wall_s;
+  row.started_at = started_at;
+  row.finished_at = utc_now();
+  return row;
+}
+
+}  // namespace
+
+Shard Shard::parse(const std::string& text) {
+  const auto slash = text.find('/');
+  auto bad = [&] {
+    return InputError("--shard: '" + text + "' is not I/N with 0 <= I < N <= 100000 (I counts from 0)");
+  };
+  if (slash == std::string::npos) throw bad();
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 6 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(a) || !digits(b)) throw bad();
+  Shard s;
+  s.index = std::stoul(a);
+  s.count = std::stoul(b);
+  if (s.count == 0 || s.count > 100000 || s.index >= s.count) throw bad();
+  return s;
+}
+
+nlohmann::json sweep_manifest() {
+  nlohmann::json m = build_info();
+  if (m.contains("cpu_model") && !m.contains("cpu")) m["cpu"] = m["cpu_model"];
+  // Dirty flag of the source tree this binary was built from, at run time.
+  bool ok = false;
+  const std::string status =
+      run_program({"git", "-C", OCCNAV_SOURCE_DIR, "status", "--porcelain", "--untracked-files=no"}, ok);
+  if (ok) m["git_dirty"] = !status.empty();
+  else m["git_dirty"] = false, m["git_dirty_unknown"] = true;
+  char host[256] = {0};
+  if (gethostname(host, sizeof host - 1) == 0) m["host"] = host;
+  return m;
+}
+
+EpisodeRow make_failed_row(const SweepCase& c, const std::string& reason, double wall_s, const std::string& started_at) {
+  EpisodeRow row = base_row(c, wall_s, started_at);
+  row.status = "failed";
+  row.error = reason.empty() ? "unknown failure" : reason;
+  return row;
+}
+
+EpisodeRow make_row(const SweepCase& c, const EpisodeResult& r, double wall_s, const std::string& started_at) {
+  if (r.status != "ok") {
+    std::string reason = r.status;
+    if (reason.rfind("error: ", 0) == 0) reason = reason.substr(7);
+    return make_failed_row(c, reason, wall_s, started_at);
+  }
+  if (c.wall_clock_limit_s > 0.0 && wall_s > c.wall_clock_limit_s) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "exceeded the wall-clock limit of %g s (took %.3g s)", c.wall_clock_limit_s, wall_s);
+    return make_failed_row(c, buf, wall_s, started_at);
+  }
+  EpisodeRow row = base_row(c, wall_s, started_at);
+  row.metrics = r.metrics.numeric();
+  return row;
+}
+
+SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, const std::string& db_path,
+                       const SweepOptions& options) {
+  const auto t0 = Clock::now();
+  const std::string hash = suite_hash(cases);
+  ResultsDb db = ResultsDb::open_for_suite(db_path, suite.name, hash, cases.size());
+
+  // This shard's cases, minus the finished ones.
+  const std::set<std::string> done = db.finished_case_ids(!options.retry_failed);
+  std::vector<const SweepCase*> todo;
+  SweepSummary summary;
+  summary.cases = cases.size();
+  summary.db_path = db_path;
+  for (const auto& c : cases) {
+    if (!options.shard.contains(c.index)) continue;
+    ++summary.in_shard;
+    if (done.count(c.id)) ++summary.skipped;
+    else todo.push_back(&c);
+  }
+
+  const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(tbb::info::default_concurrency());
+  nlohmann::json manifest = sweep_manifest();
+  manifest["suite_name"] = suite.name;
+  manifest["suite_file"] = suite.file;
+  manifest["suite_hash"] = hash;
+  manifest["shard"] = options.shard.text();
+  manifest["jobs"] = jobs;
+  manifest["start_time"] = utc_now();
+  manifest["cases"] = cases.size();
+  manifest["cases_in_shard"] = summary.in_shard;
+  const std::int64_t experiment = db.begin_experiment(manifest);
+
+  std::mutex progress_mutex;
+  SweepProgress progress;
+  progress.todo = todo.size();
+  progress.skipped = summary.skipped;
+  std::atomic<std::size_t> started{0};
+  std::atomic<bool> interrupted{false};
+  const EpisodeFunction episode = options.episode ? options.episode : EpisodeFunction(run_episode);
+
+  auto run_one = [&](const SweepCase& c) {
+    if (options.stop && options.stop->load()) {
+      interrupted = true;
+      return;
+    }
+    if (started.fetch_add(1) >= options.max_episodes) {
+      interrupted = true;
+      return;
+    }
+    const std::string started_at = utc_now();
+    const auto e0 = Clock::now();
+    EpisodeRow row;
+    try {
+      EpisodeOptions eo;
+      eo.planner = c.planner;
+      eo.overrides = c.overrides;
+      eo.seed = c.seed;
+      eo.wall_clock_limit_s = c.wall_clock_limit_s;
+      const EpisodeResult r = episode(*c.scenario, eo);
+      row = make_row(c, r, std::chrono::duration<double>(Clock::now() - e0).count(), started_at);
+    } catch (const std::exception& e) {
+      row = make_failed_row(c, std::string("exception: ") + e.what(),
+                            std::chrono::duration<double>(Clock::now() - e0).count(), started_at);
+    } catch (...) {
+      row = make_failed_row(c, "exception of unknown type", std::chrono::duration<double>(Clock::now() - e0).count(),
+                            started_at);
+    }
+    db.insert(row);
+    std::lock_guard lock(progress_mutex);
+    ++progress.done;
+    if (row.status != "ok") ++progress.failed;
+    progress.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    progress.last_case = c.planner + " on " + c.scenario->name + " (seed " + std::to_string(c.seed) + ")";
+    if (options.on_progress) options.on_progress(progress);
+  };
+
+  tbb::task_arena arena(jobs);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) run_one(*todo[i]);
+                      },
+                      tbb::simple_partitioner());
+  });
+
+  summary.ran = progress.done;
+  summary.failed = progress.failed;
+  summary.interrupted = interrupted.load();
+  summary.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  db.end_experiment(experiment, utc_now(),
+                    {{"ran", summary.ran}, {"failed", summary.failed}, {"skipped", summary.skipped},
+                     {"interrupted", summary.interrupted}, {"elapsed_s", summary.elapsed_s}});
+  return summary;
+}
+
+}  // namespace occnav
