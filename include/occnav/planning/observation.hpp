@@ -33,6 +33,7 @@ struct Observation {
   SensorSpec sensor;                     // range and field of view, for occlusion reasoning
   const RobotSpec* robot = nullptr;      // footprint and limits, owned by the scenario
   Vec2 default_obstacle_size{1.5, 1.5};  // size assumed for a hypothesised hidden obstacle, m
+  double control_period = 0.1;           // time until the next plan() call, s (1 / control rate)
 };
 
 }  // namespace occnav

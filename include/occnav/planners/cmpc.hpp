@@ -1,0 +1,91 @@
+// The CMPC family: the paper's occlusion-aware Consistent MPC and the three baselines that are
+// configurations of the same machinery (paper Section IV and V-A; DESIGN.md §3).
+//
+//   cmpc       3 branches (no risk regions; v_obs,max = 0.5 m/s; 1.0 m/s), N_c = 8 (T_c = 2 s)
+//   cmpc0      the same branches, N_c = 0; executes the most conservative branch's first input
+//   mpc-best   1 branch, visible obstacles only ("single hypothesis MPC without risk region")
+//   mpc-worst  1 branch with risk regions at v_obs,max = 1.0 m/s ("... with risk region")
+//
+// One control step (Algorithm 1):
+//   1. occluded regions of the nearest visible occluders (eq. occluded region, m1/m2);
+//   2. per branch z, risk circles for its v_obs,max (eqs. centers, risk_radius); a branch with
+//      v_obs,max = 0 has none;
+//   3. visible obstacles as moving keep-out circles (constant-velocity prediction), radius =
+//      bounding radius + the robot's bounding radius + safety margin (eq. Gobs); the same
+//      inflation for the risk circles (eq. Grisk);
+//   4. the guidance point from the visibility-PRM (C_guide's target);
+//   5. consensus ADMM over the branches (eqs. ALM … ADMMdualtol), warm-started;
+//   6. executed control: the first input of the consensus segment (the weighted mean of the
+//      branches' u(0), which agree to the ADMM tolerance when N_c > 0); with N_c = 0 the rule
+//      `executed_branch` picks one branch;
+//   7. on failure (non-finite, or not converged with constraints violated) the fallback brakes
+//      at the car's deceleration limit along the last good plan's yaw rate, status kFallback.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "occnav/planning/guidance.hpp"
+#include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/registry.hpp"
+#include "occnav/planning/risk_regions.hpp"
+#include "occnav/planning/solver/consensus_solver.hpp"
+
+namespace occnav {
+
+PlannerInfo cmpc_info();
+PlannerInfo cmpc0_info();
+PlannerInfo mpc_best_info();
+PlannerInfo mpc_worst_info();
+
+// Parameters shared by the family, with the given branch list, consensus length and executed rule
+// as defaults (the paper's values elsewhere).
+std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs, int consensus_steps,
+                                          const std::string& executed_branch);
+
+class CmpcPlanner final : public Planner {
+ public:
+  CmpcPlanner(std::string name, ParamSet params);
+  std::string name() const override { return name_; }
+
+  // Fault-injection seam for tests: forwarded to the solver's options.
+  solver::FaultInjection& fault_injection() { return solver_.options().fault; }
+  const solver::ConsensusSolver& solver() const { return solver_; }
+
+ protected:
+  void do_plan(const Observation& obs, Plan& out) override;
+  void do_reset(std::uint64_t seed) override;
+
+ private:
+  void build_problem(const Observation& obs, const GuidanceResult& guide);
+  int pick_executed_branch() const;
+  void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
+  void fallback(const Observation& obs, Plan& out);
+
+  std::string name_;
+  // Resolved parameters (read once from params_).
+  std::vector<double> branch_vobs_;   // v_obs,max per branch, m/s (0: no risk regions)
+  int horizon_ = 24;
+  double dt_ = 0.25;
+  int consensus_steps_ = 8;
+  double v_ref_param_ = -1.0;
+  double safety_margin_ = 0.1;
+  double obstacle_range_ = 15.0;
+  int warm_start_shift_ = -1;
+  std::string executed_rule_;
+  RiskRegionParams risk_params_;
+
+  solver::ConsensusSolver solver_;
+  GuidancePlanner guidance_;
+  solver::ProblemSpec problem_;
+  std::vector<OccludedRegion> regions_;
+  std::vector<RiskCircle> risk_scratch_;
+  std::vector<std::vector<RiskCircle>> branch_risk_;  // per branch, for the plan record
+  std::vector<int> obstacle_order_;
+  // Last good plan (for the fallback): inputs from the step it was computed.
+  std::vector<Vec2> last_good_inputs_;
+  double last_good_t_ = -1.0;
+  int fallback_count_ = 0;
+};
+
+}  // namespace occnav

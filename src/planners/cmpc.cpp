@@ -1,0 +1,323 @@
+#include "occnav/planners/cmpc.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "occnav/core/rng.hpp"
+#include "occnav/planning/prediction.hpp"
+
+namespace occnav {
+
+namespace {
+
+std::string branch_label(double vobs) {
+  if (vobs <= 0.0) return "no risk regions";
+  return "v_obs,max=" + to_text(ParamValue(vobs)) + " m/s";
+}
+
+PlannerInfo family_info(std::string name, std::string paper_name, std::string description,
+                        std::vector<double> branches, int consensus, std::string executed) {
+  PlannerInfo info;
+  info.name = name;
+  info.paper_name = std::move(paper_name);
+  info.description = std::move(description);
+  info.declare = [branches, consensus, executed] { return cmpc_family_params(branches, consensus, executed); };
+  info.make = [name](ParamSet p) { return std::make_unique<CmpcPlanner>(name, std::move(p)); };
+  return info;
+}
+
+}  // namespace
+
+std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs, int consensus_steps,
+                                          const std::string& executed_branch) {
+  using K = ParamKind;
+  const double big = 1e6;
+  return {
+      // Branches and horizon (paper Section V-A).
+      {"branch_vobs", K::kList, branch_vobs, "m/s", 0.0, 10.0, {},
+       "assumed max speed v_obs,max of a hidden obstacle, one entry per branch (0: the branch ignores risk regions)"},
+      {"horizon_steps", K::kInteger, 24.0, "steps", 2, solver::kMaxHorizon, {}, "N, planning horizon (paper: 24)"},
+      {"dt", K::kNumber, 0.25, "s", 0.01, 2.0, {}, "planning time step (paper: 0.25)"},
+      {"consensus_steps", K::kInteger, double(consensus_steps), "steps", 0, solver::kMaxHorizon, {},
+       "N_c, shared first steps of motion (paper: 8, i.e. T_c = 2 s)"},
+      {"executed_branch", K::kChoice, executed_branch, "", 0, 0, {"consensus", "conservative", "efficient"},
+       "whose first input is applied: the consensus mean, the branch with the largest v_obs,max, or the smallest"},
+      {"v_ref", K::kNumber, -1.0, "m/s", -1.0, 20.0, {}, "reference speed; -1 takes the scenario's (paper: 1.8)"},
+      // Cost weights, eq. (cost).
+      {"w_acc", K::kNumber, 1.8, "", 0.0, big, {}, "weight of C_acc (paper: 1.8)"},
+      {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
+      {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
+      // Penalties of eq. (ALM) (paper: all 1).
+      {"rho_obs", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of G_obs"},
+      {"rho_risk", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of G_risk"},
+      {"rho_kin", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of H_kin"},
+      {"rho_cons", K::kNumber, 1.0, "", 1e-6, big, {}, "proximal penalty of the consensus constraint"},
+      {"rho_input", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the input limits"},
+      // Termination, eqs. (ALMdualtol)–(ADMMdualtol).
+      {"tol_alm_dual", K::kNumber, 0.15, "", 1e-9, big, {}, "epsilon_dual on ||grad L_z|| (paper: 0.15)"},
+      {"tol_admm_primal", K::kNumber, 0.1, "", 1e-9, big, {}, "xi_pri on ||s_z - s~|| (paper: 0.1)"},
+      {"tol_admm_dual", K::kNumber, 0.1, "", 1e-9, big, {}, "xi_dual on ||s~ - s~_prev|| (paper: 0.1)"},
+      {"feasibility_tol", K::kNumber, 0.02, "m", 1e-9, big, {}, "largest constraint violation a converged plan may keep"},
+      {"max_iterations", K::kInteger, 300.0, "", 1, 100000, {}, "ADMM iteration limit (paper: 300)"},
+      {"newton_steps", K::kInteger, 2.0, "", 1, 100, {}, "Newton steps per branch per ADMM iteration"},
+      {"warm_start_shift", K::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
+       "steps the previous solution is shifted; -1: round(control period / dt)"},
+      // Risk regions, eqs. (centers), (risk_radius).
+      {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
+      {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
+      {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
+      {"risk_v_floor", K::kNumber, 0.5, "m/s", 0.01, 20.0, {}, "speed used in eq. (risk_radius) below it (at rest it would divide by ~0)"},
+      {"risk_r_max", K::kNumber, 4.0, "m", 0.1, 100.0, {}, "cap on a risk radius"},
+      {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
+      // Safety distances and scope.
+      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
+      {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
+      {"guidance_samples", K::kInteger, 200.0, "", 0, 100000, {}, "visibility-PRM sample draws per step"},
+  };
+}
+
+PlannerInfo cmpc_info() {
+  return family_info("cmpc", "CMPC", "occlusion-aware consistent MPC: 3 risk-region branches joined by a consensus segment",
+                     {0.0, 0.5, 1.0}, 8, "consensus");
+}
+PlannerInfo cmpc0_info() {
+  return family_info("cmpc0", "CMPC-0", "CMPC without consensus segment (N_c = 0); executes the most conservative branch",
+                     {0.0, 0.5, 1.0}, 0, "conservative");
+}
+PlannerInfo mpc_best_info() {
+  return family_info("mpc-best", "Single hypothesis MPC without risk region",
+                     "one branch, visible obstacles only (best case)", {0.0}, 0, "consensus");
+}
+PlannerInfo mpc_worst_info() {
+  return family_info("mpc-worst", "Single hypothesis MPC with risk region",
+                     "one branch with risk regions at v_obs,max = 1 m/s (worst case)", {1.0}, 0, "consensus");
+}
+
+CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(params)), name_(std::move(name)) {
+  const ParamSet& p = params_;
+  branch_vobs_ = p.list("branch_vobs");
+  if (branch_vobs_.empty() || static_cast<int>(branch_vobs_.size()) > solver::kMaxBranches)
+    throw InputError("planner parameter 'branch_vobs' needs 1 to " + std::to_string(solver::kMaxBranches) +
+                     " entries, got " + std::to_string(branch_vobs_.size()));
+  horizon_ = p.integer("horizon_steps");
+  dt_ = p.number("dt");
+  consensus_steps_ = std::min(p.integer("consensus_steps"), horizon_);
+  v_ref_param_ = p.number("v_ref");
+  safety_margin_ = p.number("safety_margin");
+  obstacle_range_ = p.number("obstacle_range");
+  warm_start_shift_ = p.integer("warm_start_shift");
+  executed_rule_ = p.choice("executed_branch");
+
+  risk_params_.regions = p.integer("occluded_regions");
+  risk_params_.circles_per_line = p.integer("risk_circles_per_line");
+  risk_params_.d_risk = p.number("risk_spacing");
+  risk_params_.v_floor = p.number("risk_v_floor");
+  risk_params_.r_max = p.number("risk_r_max");
+  risk_params_.sigma = p.number("risk_sigma");
+  risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, safety_margin_ + 0.05);
+
+  solver::SolverOptions& o = solver_.options();
+  o.max_iterations = p.integer("max_iterations");
+  o.eps_dual = p.number("tol_alm_dual");
+  o.xi_pri = p.number("tol_admm_primal");
+  o.xi_dual = p.number("tol_admm_dual");
+  o.feasibility_tol = p.number("feasibility_tol");
+  o.inner.max_newton_steps = p.integer("newton_steps");
+  o.inner.grad_tol = o.eps_dual;
+  o.schedule = solver::ConsensusSchedule::paper(p.number("rho_cons"));
+
+  GuidanceParams gp;
+  gp.samples = p.integer("guidance_samples");
+  gp.margin = safety_margin_;
+  gp.horizon_time = horizon_ * dt_;
+  guidance_ = GuidancePlanner(gp);
+
+  problem_.horizon = horizon_;
+  problem_.dt = dt_;
+  problem_.n_consensus = branch_vobs_.size() > 1 ? consensus_steps_ : 0;
+  problem_.n_branches = static_cast<int>(branch_vobs_.size());
+  problem_.weights = {p.number("w_acc"), p.number("w_vel"), p.number("w_guide")};
+  problem_.penalties = {p.number("rho_kin"), p.number("rho_obs"), p.number("rho_risk"), p.number("rho_input")};
+  branch_risk_.resize(branch_vobs_.size());
+}
+
+void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
+  solver_.reset();
+  last_good_inputs_.clear();
+  last_good_t_ = -1.0;
+  fallback_count_ = 0;
+}
+
+void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
+  const RobotSpec& robot = *obs.robot;
+  const double inflate = robot.bounding_radius() + safety_margin_;
+  problem_.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
+  problem_.u_prev = solver::Input(obs.v, obs.omega);
+  problem_.v_ref = v_ref_param_ < 0.0 ? obs.v_ref : v_ref_param_;
+  problem_.limits.v_min = std::max(0.0, robot.min_speed);
+  problem_.limits.v_max = robot.max_speed;
+  problem_.limits.kappa_max = std::tan(robot.max_steer) / robot.wheelbase;
+  problem_.limits.a_max = robot.max_accel;
+
+  // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
+  select_occluded_regions(obs, risk_params_.regions, regions_);
+
+  // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
+  // constant-velocity prediction c(k) = c0 + v·k·dt.
+  obstacle_order_.clear();
+  for (int i = 0; i < static_cast<int>(obs.obstacles.size()); ++i) {
+    const auto& o = obs.obstacles[i];
+    if (distance(o.bound.c, obs.pose.p) - o.bound.r <= obstacle_range_) obstacle_order_.push_back(i);
+  }
+  std::stable_sort(obstacle_order_.begin(), obstacle_order_.end(), [&](int a, int b) {
+    return distance(obs.obstacles[a].bound.c, obs.pose.p) - obs.obstacles[a].bound.r <
+           distance(obs.obstacles[b].bound.c, obs.pose.p) - obs.obstacles[b].bound.r;
+  });
+
+  for (int z = 0; z < problem_.n_branches; ++z) {
+    solver::BranchSpec& b = problem_.branches[z];
+    b = solver::BranchSpec{};
+    b.guidance = Eigen::Vector2d(guide.point.x, guide.point.y);
+    b.consensus_weight = 1.0;  // eq. (consensus update): the plain mean over N_z branches
+    // Risk circles of this branch's v_obs,max (eqs. centers, risk_radius).
+    branch_risk_[z].clear();
+    if (branch_vobs_[z] > 0.0 && !regions_.empty())
+      compute_risk_regions(obs, regions_, branch_vobs_[z], risk_params_, branch_risk_[z]);
+    const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 2);
+    branch_risk_[z].resize(risk_n);
+    const int obstacle_room = solver::kMaxCirclesPerStep - risk_n;
+    for (int i = 0; i < static_cast<int>(obstacle_order_.size()) && i < obstacle_room; ++i) {
+      const auto& o = obs.obstacles[obstacle_order_[i]];
+      solver::MovingCircle c;
+      c.c0 = Eigen::Vector2d(o.bound.c.x, o.bound.c.y);
+      c.vel = Eigen::Vector2d(o.velocity.x, o.velocity.y);
+      c.r = o.bound.r + inflate;
+      b.add_obstacle(c);
+    }
+    for (const RiskCircle& rc : branch_risk_[z])
+      b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate);
+  }
+}
+
+int CmpcPlanner::pick_executed_branch() const {
+  const int n = static_cast<int>(branch_vobs_.size());
+  if (n == 1) return 0;
+  if (executed_rule_ == "consensus" && problem_.n_consensus > 0) return -1;  // the consensus mean
+  if (executed_rule_ == "efficient")
+    return static_cast<int>(std::min_element(branch_vobs_.begin(), branch_vobs_.end()) - branch_vobs_.begin());
+  if (executed_rule_ == "conservative")
+    return static_cast<int>(std::max_element(branch_vobs_.begin(), branch_vobs_.end()) - branch_vobs_.begin());
+  return -1;
+}
+
+void CmpcPlanner::fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const {
+  out.consensus_steps = problem_.n_consensus;
+  out.branches.resize(problem_.n_branches);
+  for (int z = 0; z < problem_.n_branches; ++z) {
+    PlannedTrajectory& t = out.branches[z];
+    t.label = branch_label(branch_vobs_[z]);
+    t.probability = 1.0 / problem_.n_branches;
+    t.states.resize(horizon_ + 1);
+    t.inputs.resize(horizon_);
+    for (int k = 0; k <= horizon_; ++k) {
+      const solver::State s = solver_.state(z, k);
+      t.states[k] = {{s(0), s(1)}, s(2)};
+    }
+    for (int k = 0; k < horizon_; ++k) {
+      const solver::Input u = solver_.input(z, k);
+      t.inputs[k] = {u(0), u(1)};
+    }
+    for (const RiskCircle& rc : branch_risk_[z]) out.risk_regions.push_back({z, rc.circle});
+  }
+  for (const OccludedRegion& r : regions_) {
+    if (r.lines.robot_inside) continue;
+    out.occluded_regions.push_back({r.apex, r.world_angle(1), r.world_angle(0), r.occluder, obs.sensor.range});
+  }
+  PlanTelemetry& tel = out.telemetry;
+  tel.solve_ms = rep.solve_time_s * 1e3;
+  tel.iterations = rep.iterations;
+  tel.primal_residual = rep.primal_residual;
+  tel.dual_residual = rep.dual_residual;
+  tel.max_violation = rep.max_violation;
+  tel.converged = rep.converged;
+}
+
+void CmpcPlanner::fallback(const Observation& obs, Plan& out) {
+  // Brake at the deceleration limit along the last good plan's yaw-rate profile.
+  const RobotSpec& r = *obs.robot;
+  const double v = std::max(0.0, obs.v - r.max_decel * obs.control_period);
+  double omega = 0.0;
+  if (!last_good_inputs_.empty() && last_good_t_ >= 0.0) {
+    const int k = static_cast<int>(std::floor((obs.t - last_good_t_) / dt_));
+    if (k >= 0 && k < static_cast<int>(last_good_inputs_.size())) {
+      // Keep the planned path curvature ω/v at the lower speed.
+      const Vec2 u = last_good_inputs_[k];
+      omega = u.x > 1e-6 ? u.y / u.x * v : 0.0;
+    }
+  }
+  out.v_cmd = v;
+  out.omega_cmd = omega;
+  out.status = PlanStatus::kFallback;
+  out.telemetry.fallback = true;
+  ++fallback_count_;
+}
+
+void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
+  // Guidance point for the horizon end (C_guide), seeded per step for determinism.
+  const GuidanceResult guide = guidance_.plan(obs, derive_seed(obs.seed, static_cast<std::uint64_t>(obs.step)));
+  out.guidance_path = guidance_.path();
+  out.guidance_point = guide.point;
+
+  build_problem(obs, guide);
+  solver::SolverOptions& o = solver_.options();
+  o.warm_start_shift = warm_start_shift_ >= 0
+                           ? warm_start_shift_
+                           : static_cast<int>(std::lround(obs.control_period / dt_));
+
+  const solver::SolveReport* rep = nullptr;
+  try {
+    rep = &solver_.solve(problem_);
+  } catch (const std::invalid_argument&) {
+    rep = nullptr;  // bad numbers in the problem (e.g. a non-finite obstacle): handled as a failure
+  }
+  if (rep == nullptr) {
+    solver_.reset();
+    fallback(obs, out);
+    return;
+  }
+  fill_plan(obs, *rep, out);
+
+  const bool usable = rep->finite && (rep->converged || rep->max_violation <= o.feasibility_tol);
+  if (!usable) {
+    if (!rep->finite) solver_.reset();
+    fallback(obs, out);
+    return;
+  }
+
+  // Executed control: the first input of the consensus segment (weighted mean of u_z(0)), or the
+  // branch the rule picks when there is no consensus.
+  const int pick = pick_executed_branch();
+  out.executed_branch = std::max(pick, 0);
+  solver::Input u0 = solver::Input::Zero();
+  if (pick >= 0) {
+    u0 = solver_.input(pick, 0);
+  } else {
+    for (int z = 0; z < problem_.n_branches; ++z) u0 += solver_.input(z, 0);
+    u0 /= problem_.n_branches;
+  }
+  out.v_cmd = u0(0);
+  out.omega_cmd = u0(1);
+  out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
+
+  // Remember this plan's inputs for a later fallback.
+  const int keep = std::max(pick, 0);
+  last_good_inputs_.resize(horizon_);
+  for (int k = 0; k < horizon_; ++k) {
+    const solver::Input u = solver_.input(keep, k);
+    last_good_inputs_[k] = {u(0), u(1)};
+  }
+  last_good_t_ = obs.t;
+}
+
+}  // namespace occnav
