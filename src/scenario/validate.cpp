@@ -1,0 +1,262 @@
+// The rules of a valid Scenario (ranges, limits, cross-field checks), in one place.
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "occnav/scenario/loader.hpp"
+#include "occnav/scenario/yaml_reader.hpp"
+#include "scenario_checks.hpp"
+
+namespace occnav {
+
+namespace scenario_detail {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / kPi;
+
+bool name_char(char c, bool allow_dot) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || (allow_dot && c == '.');
+}
+
+// Reports rule violations at the right place with the offending value.
+class Checker {
+ public:
+  Checker(const Scenario& s, const OriginMap* origins) : s_(s), origins_(origins) {}
+
+  // Location of `key`: its origin when loaded from a file, otherwise the scenario's file and,
+  // for keys under obstacles[i], that obstacle's entry.
+  SourceLocation at(const std::string& key) const {
+    if (origins_ != nullptr) {
+      if (auto it = origins_->find(key); it != origins_->end()) return it->second.where;
+    }
+    SourceLocation where;
+    where.file = s_.source_file;
+    if (key.rfind("obstacles[", 0) == 0) {
+      const std::size_t close = key.find(']');
+      const std::size_t i = std::stoul(key.substr(10, close - 10));
+      if (i < s_.obstacles.size() && s_.obstacles[i].where.line > 0) where = s_.obstacles[i].where;
+    }
+    where.key_path = key;
+    return where;
+  }
+  // The value of `key` as written in the file, or `fallback` (the model's value).
+  std::string shown(const std::string& key, const std::string& fallback) const {
+    if (origins_ != nullptr) {
+      if (auto it = origins_->find(key); it != origins_->end()) return it->second.text;
+    }
+    return fallback;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw InputError(at(key), message);
+  }
+
+  // A finite value in `range` (model units equal file units).
+  void number(const std::string& key, double value, const NumberRange& range) const {
+    if (!std::isfinite(value)) fail(key, "expected a finite number, got " + shown(key, format_number(value)));
+    if (!range.contains(value)) fail(key, "must be " + range.describe() + ", got " + shown(key, format_number(value)));
+  }
+  // An angle held in radians, written in degrees under `key` (which ends in _deg); `range` is in
+  // degrees and is compared in radians (the same conversion as the loader's, so a bound written
+  // in the file is accepted exactly).
+  void angle(const std::string& key, double value_rad, NumberRange range_deg) const {
+    const std::string value_text = shown(key, format_number(value_rad * kDegPerRad));
+    if (!std::isfinite(value_rad)) fail(key, "expected a finite number, got " + value_text);
+    NumberRange range_rad = range_deg;
+    range_rad.lo = range_deg.lo * kRadPerDeg;
+    range_rad.hi = range_deg.hi * kRadPerDeg;
+    if (!range_rad.contains(value_rad)) fail(key, "must be " + range_deg.describe() + ", got " + value_text);
+  }
+  void point(const std::string& key, Vec2 p) const {
+    const NumberRange r = NumberRange::magnitude(kMaxCoordinate, "m");
+    number(key + "[0]", p.x, r);
+    number(key + "[1]", p.y, r);
+  }
+  void size(const std::string& key, Vec2 sz) const {
+    const NumberRange r = NumberRange::positive(kMaxSize, "m");
+    number(key + "[0]", sz.x, r);
+    number(key + "[1]", sz.y, r);
+  }
+  void name(const std::string& key, const std::string& value, const char* what) const {
+    if (value.empty()) fail(key, std::string(what) + " must not be empty, got \"\"");
+    if (value.size() > kMaxNameLength)
+      fail(key, std::string(what) + " is longer than " + std::to_string(kMaxNameLength) + " bytes");
+    for (unsigned char ch : value)
+      if (ch < 0x20 || ch == 0x7f) fail(key, std::string(what) + " contains a control character");
+  }
+
+ private:
+  const Scenario& s_;
+  const OriginMap* origins_;
+};
+
+std::string describe_pose(const Pose& p) {
+  return "(x " + format_number(p.p.x) + ", y " + format_number(p.p.y) + ", theta " +
+         format_number(p.theta * kDegPerRad) + " deg)";
+}
+
+std::string line_note(const SourceLocation& where) {
+  return where.line > 0 ? ", line " + std::to_string(where.line) : std::string();
+}
+
+}  // namespace
+
+bool valid_planner_name(const std::string& name) {
+  if (name == "*") return true;
+  if (name.empty() || name.size() > kMaxNameLength) return false;
+  for (char c : name)
+    if (!name_char(c, false)) return false;
+  return true;
+}
+
+bool valid_param_key(const std::string& key) {
+  if (key.empty() || key.size() > kMaxNameLength) return false;
+  for (char c : key)
+    if (!name_char(c, true)) return false;
+  return true;
+}
+
+void check_scenario(const Scenario& s, const OriginMap* origins) {
+  const Checker c(s, origins);
+  c.name("name", s.name, "scenario name");
+
+  // ---- robot ----
+  const RobotSpec& r = s.robot;
+  c.number("robot.length", r.length, NumberRange::positive(kMaxSize, "m"));
+  c.number("robot.width", r.width, NumberRange::positive(kMaxSize, "m"));
+  c.number("robot.wheelbase", r.wheelbase, NumberRange::positive(r.length, "m (at most the robot's length)"));
+  c.angle("robot.max_steer_deg", r.max_steer, NumberRange{0.0, 89.0, true, false, "deg"});
+  c.angle("robot.max_steer_rate_deg", r.max_steer_rate, NumberRange{0.0, 3600.0, true, false, "deg/s"});
+  c.number("robot.max_speed", r.max_speed, NumberRange::positive(kMaxSpeed, "m/s"));
+  c.number("robot.min_speed", r.min_speed,
+           NumberRange{-kMaxSpeed, r.max_speed, false, true, "m/s (below max_speed)"});
+  c.number("robot.max_accel", r.max_accel, NumberRange::positive(kMaxAccel, "m/s^2"));
+  c.number("robot.max_decel", r.max_decel, NumberRange::positive(kMaxAccel, "m/s^2"));
+  c.number("robot.v_ref", r.v_ref, NumberRange::positive(r.max_speed, "m/s (at most max_speed)"));
+  c.number("robot.goal_tolerance", r.goal_tolerance, NumberRange::positive(kMaxSize, "m"));
+  const NumberRange coord = NumberRange::magnitude(kMaxCoordinate, "m");
+  c.number("robot.start.x", r.start.p.x, coord);
+  c.number("robot.start.y", r.start.p.y, coord);
+  c.angle("robot.start.theta_deg", r.start.theta, NumberRange::closed(-360.0, 360.0, "deg"));
+  c.number("robot.goal.x", r.goal.x, coord);
+  c.number("robot.goal.y", r.goal.y, coord);
+  if (distance(r.start.p, r.goal) <= r.goal_tolerance)
+    c.fail("robot.goal", "goal (" + format_number(r.goal.x) + ", " + format_number(r.goal.y) +
+                             ") is within goal_tolerance " + format_number(r.goal_tolerance) +
+                             " m of the start: the episode would end before it begins");
+
+  // ---- sensor ----
+  c.number("sensor.range", s.sensor.range, NumberRange::positive(kMaxSize, "m"));
+  c.angle("sensor.fov_deg", s.sensor.fov, NumberRange{0.0, 360.0, true, false, "deg"});
+
+  // ---- reference path ----
+  if (s.reference_path.size() < 2 || s.reference_path.size() > kMaxPathPoints)
+    c.fail("reference_path", "needs 2 to " + std::to_string(kMaxPathPoints) + " points, got " +
+                                 std::to_string(s.reference_path.size()));
+  double path_length = 0.0;
+  for (std::size_t i = 0; i < s.reference_path.size(); ++i) {
+    c.point("reference_path[" + std::to_string(i) + "]", s.reference_path[i]);
+    if (i > 0) path_length += distance(s.reference_path[i - 1], s.reference_path[i]);
+  }
+  if (!(path_length > 0.0))
+    c.fail("reference_path", "has zero length (all points coincide): " +
+                                 c.shown("reference_path", format_number(s.reference_path[0].x) + ", " +
+                                                               format_number(s.reference_path[0].y)));
+
+  // ---- obstacles ----
+  c.size("default_obstacle_size", s.default_obstacle_size);
+  if (s.obstacles.size() > kMaxObstacles)
+    c.fail("obstacles", "too many obstacles: " + std::to_string(s.obstacles.size()) + ", the limit is " +
+                            std::to_string(kMaxObstacles));
+  std::map<std::string, std::size_t> first_index;  // name → index of its first use
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const ObstacleSpec& o = s.obstacles[i];
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    c.name(key + ".name", o.name, "obstacle name");
+    if (auto [it, fresh] = first_index.emplace(o.name, i); !fresh) {
+      const std::string first_key = "obstacles[" + std::to_string(it->second) + "]";
+      c.fail(key + ".name", "duplicate obstacle name '" + o.name + "' (first used by " + first_key +
+                                line_note(c.at(first_key)) + ")");
+    }
+    c.point(key + ".center", o.box.c);
+    c.size(key + ".size", o.box.size);
+    c.angle(key + ".yaw_deg", o.box.yaw, NumberRange::closed(-360.0, 360.0, "deg"));
+    if (o.motion) {
+      c.number(key + ".motion.trigger_distance", o.motion->trigger_distance,
+               NumberRange::non_negative(kMaxSize, "m"));
+      c.number(key + ".motion.velocity", o.motion->velocity,
+               NumberRange::magnitude(kMaxObstacleSpeed, "m/s"));
+      if (o.motion->velocity == 0.0)
+        c.fail(key + ".motion.velocity", "must be non-zero for a moving obstacle (omit 'motion' for a static one), got " +
+                                            c.shown(key + ".motion.velocity", "0"));
+      c.number(key + ".motion.travel", o.motion->travel, NumberRange::positive(kMaxSize, "m"));
+    }
+  }
+
+  // Start footprint and goal point must be free.
+  const OrientedBox footprint{r.start.p, {r.length, r.width}, r.start.theta};
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const ObstacleSpec& o = s.obstacles[i];
+    const std::string key = "obstacles[" + std::to_string(i) + "]";
+    if (boxes_overlap(footprint, o.box))
+      c.fail("robot.start", "the robot's start footprint " + describe_pose(r.start) + ", " +
+                                format_number(r.length) + " x " + format_number(r.width) +
+                                " m, overlaps obstacle '" + o.name + "' (" + key + line_note(c.at(key)) + ")");
+    if (o.box.contains(r.goal))
+      c.fail("robot.goal", "goal (" + format_number(r.goal.x) + ", " + format_number(r.goal.y) +
+                               ") is inside obstacle '" + o.name + "' (" + key + line_note(c.at(key)) + ")");
+  }
+
+  // ---- simulation ----
+  c.number("sim.physics_rate", s.sim.physics_rate, NumberRange::positive(kMaxPhysicsRate, "Hz"));
+  c.number("sim.control_rate", s.sim.control_rate,
+           NumberRange::positive(s.sim.physics_rate, "Hz (at most physics_rate)"));
+  const double ratio = s.sim.physics_rate / s.sim.control_rate;
+  char ratio_text[32];
+  std::snprintf(ratio_text, sizeof ratio_text, "%.6g", ratio);
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+    c.fail("sim.control_rate", "physics_rate " + format_number(s.sim.physics_rate) +
+                                   " Hz must be an integer multiple of control_rate, got " +
+                                   c.shown("sim.control_rate", format_number(s.sim.control_rate)) +
+                                   " Hz (ratio " + ratio_text + ")");
+  c.number("sim.time_limit", s.sim.time_limit, NumberRange::positive(kMaxTimeLimit, "s"));
+
+  // ---- planner parameter overrides ----
+  for (const auto& [planner, overrides] : s.planner_params) {
+    const std::string pkey = "planners." + planner;
+    if (!valid_planner_name(planner))
+      c.fail(pkey, "invalid planner name '" + planner + "': use \"*\" or letters, digits, '_' and '-'");
+    for (const ParamOverride& o : overrides) {
+      const std::string key = pkey + "." + o.key;
+      auto fail_here = [&](const std::string& message) {
+        SourceLocation where = o.where.line > 0 ? o.where : c.at(key);
+        where.key_path = key;
+        throw InputError(where, message);
+      };
+      if (!valid_param_key(o.key))
+        fail_here("invalid parameter key '" + o.key + "': use letters, digits, '_', '-' and '.'");
+      if (const double* d = std::get_if<double>(&o.value)) {
+        if (!std::isfinite(*d)) fail_here("expected a finite number, got " + format_number(*d));
+      } else if (const auto* list = std::get_if<std::vector<double>>(&o.value)) {
+        if (list->size() > kMaxParamList)
+          fail_here("list of " + std::to_string(list->size()) + " numbers is longer than the limit of " +
+                    std::to_string(kMaxParamList));
+        for (double v : *list)
+          if (!std::isfinite(v)) fail_here("expected finite numbers, got " + format_number(v));
+      } else {
+        const std::string& str = std::get<std::string>(o.value);
+        if (str.size() > kMaxParamString)
+          fail_here("string is longer than the limit of " + std::to_string(kMaxParamString) + " bytes");
+        for (unsigned char ch : str)
+          if (ch < 0x20 || ch == 0x7f) fail_here("string contains a control character");
+      }
+    }
+  }
+}
+
+}  // namespace scenario_detail
+
+void validate_scenario(const Scenario& s) { scenario_detail::check_scenario(s, nullptr); }
+
+}  // namespace occnav

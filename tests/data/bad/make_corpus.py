@@ -1,0 +1,290 @@
+#!/usr/bin/env python3
+"""Writes the bad-scenario corpus of tests/data/bad/ and its README.md.
+
+Each file is a scenario that occnav must reject with an InputError. Where the error has a line,
+the file starts with comment lines the unit test reads:
+    # expect-line: N        the 1-based line the message must name (found here by text search)
+    # expect-text: S        a substring the message must contain (key path, value, ...)
+Run from anywhere: python3 tests/data/bad/make_corpus.py
+"""
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# A small valid scenario; each case edits it.
+BASE = """name: bad-example
+robot:
+  length: 0.8
+  width: 0.4
+  wheelbase: 0.5
+  v_ref: 1.8
+  start: {x: 0.0, y: 0.0, theta_deg: 0}
+  goal: {x: 20.0, y: 0.0}
+sensor:
+  range: 12.0
+  fov_deg: 120
+obstacles:
+  - {name: Obs1, center: [8.0, 2.0]}
+  - name: Obs2
+    center: [10.0, 2.0]
+    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.5}
+sim:
+  physics_rate: 100
+  control_rate: 10
+  time_limit: 20
+  stop_on_collision: false
+"""
+
+
+def edit(old, new):
+    assert old in BASE, old
+    return BASE.replace(old, new, 1)
+
+
+# (file name, what it tests, body, text whose first line is the expected error line or None,
+#  expected substrings)
+CASES = [
+    # ---- broken YAML ----
+    ("syntax-unclosed-flow.yaml", "unclosed flow sequence `[8.0, 2.0`",
+     edit("center: [8.0, 2.0]}", "center: [8.0, 2.0}"), "center: [8.0, 2.0}", ["YAML syntax error", "[8.0, 2.0}"]),
+    ("syntax-bad-indentation.yaml", "a key indented deeper than its siblings",
+     edit("  width: 0.4\n", "    width: 0.4\n"), "    width: 0.4", ["YAML syntax error"]),
+    ("syntax-tab-indent.yaml", "a tab character in the indentation",
+     edit("  width: 0.4\n", "\twidth: 0.4\n"), "\twidth: 0.4", ["tab character"]),
+    ("syntax-unterminated-quote.yaml", "a double-quoted string that never ends (it swallows the file)",
+     edit("name: bad-example", 'name: "bad-example'), "name:", ["'name'", "longer than the limit"]),
+    ("syntax-duplicate-key.yaml", "the same key twice in one map",
+     edit("  width: 0.4\n", "  width: 0.4\n  length: 0.9\n"), "  length: 0.9",
+     ["duplicate key 'length'", "robot.length", "first given on line"]),
+    ("syntax-two-documents.yaml", "two YAML documents separated by ---",
+     BASE + "---\nname: second\n", "name: second", ["more than one YAML document"]),
+    ("syntax-stray-colon.yaml", "a scalar followed by a stray mapping",
+     edit("  v_ref: 1.8\n", "  v_ref: 1.8: 2\n"), "  v_ref: 1.8: 2", ["YAML syntax error"]),
+    ("top-level-list.yaml", "the document is a list, not a map",
+     "- name: x\n- robot: {}\n", "- name: x", ["expected a map"]),
+    ("top-level-scalar.yaml", "the document is a plain string",
+     "just some text\n", "just some text", ["expected a map", "just some text"]),
+    ("only-comments.yaml", "a file of comments only (no document)",
+     "# nothing here\n# still nothing\n", None, ["empty"]),
+    # ---- unknown and misspelled keys ----
+    ("unknown-key-top.yaml", "an unknown top-level key",
+     BASE + "weather: sunny\n", "weather: sunny", ["unknown key 'weather'", "allowed keys"]),
+    ("misspelled-key-obstacles.yaml", "`obstacels` for `obstacles` (suggestion)",
+     edit("obstacles:\n", "obstacels:\n"), "obstacels:", ["unknown key 'obstacels'", "did you mean 'obstacles'"]),
+    ("misspelled-key-wheelbase.yaml", "`wheelbse` in robot (suggestion)",
+     edit("  wheelbase: 0.5", "  wheelbse: 0.5"), "  wheelbse: 0.5",
+     ["robot.wheelbse", "did you mean 'wheelbase'"]),
+    ("misspelled-key-fov.yaml", "`fov` (radians-looking) for `fov_deg`",
+     edit("  fov_deg: 120", "  fov: 120"), "  fov: 120", ["sensor.fov", "did you mean 'fov_deg'"]),
+    ("unknown-key-obstacle.yaml", "an unknown key inside an obstacle",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [8.0, 2.0], colour: red}"),
+     "colour: red", ["obstacles[0].colour", "unknown key 'colour'"]),
+    ("unknown-key-motion.yaml", "`speed` for `velocity` in a motion",
+     edit("velocity: -0.8", "speed: -0.8"), "speed: -0.8", ["obstacles[1].motion.speed", "unknown key 'speed'"]),
+    ("unknown-key-start.yaml", "`theta` (no unit) in the start pose",
+     edit("theta_deg: 0", "theta: 0"), "theta: 0", ["robot.start.theta", "did you mean 'theta_deg'"]),
+    # ---- missing required fields ----
+    ("missing-name.yaml", "no `name`",
+     edit("name: bad-example\n", ""), None, ["missing required key 'name'"]),
+    ("missing-robot.yaml", "no `robot` section",
+     "name: x\nsim: {physics_rate: 100, control_rate: 10}\n", None, ["missing required key 'robot'"]),
+    ("missing-start.yaml", "robot without `start`",
+     edit("  start: {x: 0.0, y: 0.0, theta_deg: 0}\n", ""), None, ["robot.start", "missing required key 'start'"]),
+    ("missing-goal-y.yaml", "goal without `y`",
+     edit("goal: {x: 20.0, y: 0.0}", "goal: {x: 20.0}"), "  goal: {x: 20.0}",
+     ["robot.goal.y", "missing required key 'y'"]),
+    ("missing-obstacle-center.yaml", "an obstacle without `center`",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, size: [1.5, 1.5]}"), "{name: Obs1, size",
+     ["obstacles[0].center", "missing required key 'center'"]),
+    ("missing-obstacle-name.yaml", "an obstacle without `name`",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{center: [8.0, 2.0]}"), "{center: [8.0, 2.0]}",
+     ["obstacles[0].name", "missing required key 'name'"]),
+    # ---- wrong types ----
+    ("type-length-word.yaml", "a word where a number belongs",
+     edit("length: 0.8", "length: long"), "length: long", ["robot.length", "expected a number", "long"]),
+    ("type-length-quoted.yaml", "a quoted number",
+     edit("length: 0.8", 'length: "0.8"'), 'length: "0.8"', ["robot.length", "string \"0.8\""]),
+    ("type-length-empty.yaml", "a key with no value",
+     edit("length: 0.8", "length:"), "  length:", ["robot.length", "null"]),
+    ("type-robot-list.yaml", "robot given as a list",
+     "name: x\nrobot: [0.8, 0.4]\n", "robot: [0.8, 0.4]", ["'robot'", "expected a map", "[0.8, 0.4]"]),
+    ("type-center-scalar.yaml", "center given as one number",
+     edit("center: [8.0, 2.0]}", "center: 8.0}"), "center: 8.0}",
+     ["obstacles[0].center", "two numbers", "8.0"]),
+    ("type-center-three.yaml", "center with three numbers",
+     edit("center: [8.0, 2.0]}", "center: [8.0, 2.0, 1.0]}"), "center: [8.0, 2.0, 1.0]",
+     ["obstacles[0].center", "[8.0, 2.0, 1.0]"]),
+    ("type-bool-yes.yaml", "`yes` for a bool (YAML 1.1 ambiguity)",
+     edit("stop_on_collision: false", "stop_on_collision: yes"), "stop_on_collision: yes",
+     ["sim.stop_on_collision", "true or false", "yes"]),
+    ("type-seed-negative.yaml", "a negative seed",
+     edit("name: bad-example\n", "name: bad-example\nseed: -3\n"), "seed: -3", ["seed", "-3"]),
+    ("type-seed-fraction.yaml", "a fractional seed",
+     edit("name: bad-example\n", "name: bad-example\nseed: 1.5\n"), "seed: 1.5", ["seed", "1.5"]),
+    ("type-obstacles-map.yaml", "obstacles given as a map",
+     edit("obstacles:\n  - {name: Obs1, center: [8.0, 2.0]}\n", "obstacles:\n  Obs1: {center: [8.0, 2.0]}\n")
+     .replace("  - name: Obs2\n    center: [10.0, 2.0]\n    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.5}\n", ""),
+     "  Obs1: {center", ["'obstacles'", "expected a list"]),
+    ("type-name-list.yaml", "the scenario name given as a list",
+     edit("name: bad-example", "name: [a, b]"), "name: [a, b]", ["'name'", "expected a string", "[a, b]"]),
+    ("type-param-map.yaml", "a planner parameter whose value is a map",
+     BASE + "planners:\n  cmpc:\n    horizon: {steps: 24}\n", "    horizon:",
+     ["planners.cmpc.horizon", "a number, a list of numbers", "{steps: 24}"]),
+    ("type-param-bad-planner-name.yaml", "a planner name with a space",
+     BASE + "planners:\n  \"cm pc\":\n    horizon: 24\n", "    horizon: 24",
+     ["planners.cm pc", "invalid planner name"]),
+    # ---- NaN and infinity ----
+    ("nan-length.yaml", "`.nan` as the robot length",
+     edit("length: 0.8", "length: .nan"), "length: .nan", ["robot.length", "finite", ".nan"]),
+    ("inf-velocity.yaml", "`.inf` as a mover's velocity",
+     edit("velocity: -0.8", "velocity: -.inf"), "velocity: -.inf",
+     ["obstacles[1].motion.velocity", "finite", "-.inf"]),
+    ("nan-center.yaml", "`nan` inside an obstacle centre",
+     edit("center: [8.0, 2.0]}", "center: [nan, 2.0]}"), "center: [nan, 2.0]",
+     ["obstacles[0].center[0]", "finite", "nan"]),
+    ("overflow-number.yaml", "1e999 (overflows a double)",
+     edit("time_limit: 20", "time_limit: 1e999"), "time_limit: 1e999", ["sim.time_limit", "1e999"]),
+    ("nan-param.yaml", "`.NaN` as a planner parameter",
+     BASE + "planners:\n  \"*\":\n    w_guide: .NaN\n", "    w_guide: .NaN",
+     ["planners.*.w_guide", "finite", ".NaN"]),
+    # ---- negative, zero and absurd sizes and counts ----
+    ("size-negative.yaml", "an obstacle of negative width",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [8.0, 2.0], size: [-1.5, 1.5]}"),
+     "size: [-1.5, 1.5]", ["obstacles[0].size[0]", "-1.5"]),
+    ("size-zero-robot-width.yaml", "a robot of zero width",
+     edit("width: 0.4", "width: 0"), "width: 0", ["robot.width", "in (0, 10000]", "got 0"]),
+    ("size-absurd.yaml", "a 1e6 m obstacle",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [8.0, 2.0], size: [1.5, 1e6]}"),
+     "size: [1.5, 1e6]", ["obstacles[0].size[1]", "1e6"]),
+    ("size-default-obstacle-zero.yaml", "a zero default obstacle size",
+     BASE + "default_obstacle_size: [0, 1.5]\n", "default_obstacle_size:",
+     ["default_obstacle_size[0]", "got 0"]),
+    ("absurd-time-limit.yaml", "a time limit of 100000 s",
+     edit("time_limit: 20", "time_limit: 100000"), "time_limit: 100000", ["sim.time_limit", "3600", "100000"]),
+    ("absurd-physics-rate.yaml", "a physics rate of 1 MHz",
+     edit("physics_rate: 100", "physics_rate: 1000000"), "physics_rate: 1000000",
+     ["sim.physics_rate", "10000", "1000000"]),
+    ("absurd-speed.yaml", "a max speed of 1000 m/s",
+     edit("  v_ref: 1.8\n", "  v_ref: 1.8\n  max_speed: 1000\n"), "max_speed: 1000",
+     ["robot.max_speed", "1000"]),
+    ("absurd-coordinate.yaml", "a goal a million km away",
+     edit("goal: {x: 20.0, y: 0.0}", "goal: {x: 1e9, y: 0.0}"), "goal: {x: 1e9", ["robot.goal.x", "1e9"]),
+    ("reference-path-one-point.yaml", "a reference path of one point",
+     BASE + "reference_path:\n  - [0, 0]\n", "  - [0, 0]", ["reference_path", "2 to 10000 points"]),
+    ("reference-path-zero-length.yaml", "a reference path whose points coincide",
+     BASE + "reference_path: [[1, 1], [1, 1]]\n", "reference_path:", ["reference_path", "zero length"]),
+    ("angle-fov-zero.yaml", "a field of view of 0 degrees",
+     edit("fov_deg: 120", "fov_deg: 0"), "fov_deg: 0", ["sensor.fov_deg", "(0, 360]", "got 0"]),
+    ("angle-fov-over-360.yaml", "a field of view of 400 degrees",
+     edit("fov_deg: 120", "fov_deg: 400"), "fov_deg: 400", ["sensor.fov_deg", "400"]),
+    ("angle-steer-90.yaml", "a steering limit of 90 degrees (tan is infinite)",
+     edit("  v_ref: 1.8\n", "  v_ref: 1.8\n  max_steer_deg: 90\n"), "max_steer_deg: 90",
+     ["robot.max_steer_deg", "89", "got 90"]),
+    ("wheelbase-longer-than-car.yaml", "a wheelbase longer than the car",
+     edit("wheelbase: 0.5", "wheelbase: 1.2"), "wheelbase: 1.2", ["robot.wheelbase", "1.2"]),
+    ("v-ref-above-max-speed.yaml", "a reference speed above the speed limit",
+     edit("v_ref: 1.8", "v_ref: 3.0"), "v_ref: 3.0", ["robot.v_ref", "max_speed", "3.0"]),
+    ("motion-zero-velocity.yaml", "a mover with velocity 0",
+     edit("velocity: -0.8", "velocity: 0"), "velocity: 0", ["obstacles[1].motion.velocity", "non-zero"]),
+    ("motion-negative-trigger.yaml", "a negative trigger distance",
+     edit("trigger_distance: 2.0", "trigger_distance: -1"), "trigger_distance: -1",
+     ["obstacles[1].motion.trigger_distance", "-1"]),
+    ("obstacle-empty-name.yaml", "an obstacle named \"\"",
+     edit("{name: Obs1,", '{name: "",'), '{name: "",', ["obstacles[0].name", "empty"]),
+    # ---- rates ----
+    ("rate-physics-zero.yaml", "a physics rate of 0",
+     edit("physics_rate: 100", "physics_rate: 0"), "physics_rate: 0", ["sim.physics_rate", "got 0"]),
+    ("rate-control-zero.yaml", "a control rate of 0",
+     edit("control_rate: 10", "control_rate: 0"), "control_rate: 0", ["sim.control_rate", "got 0"]),
+    ("rate-control-not-divisor.yaml", "physics 100 Hz, control 30 Hz (not an integer ratio)",
+     edit("control_rate: 10", "control_rate: 30"), "control_rate: 30",
+     ["sim.control_rate", "integer multiple", "30"]),
+    ("rate-control-above-physics.yaml", "a control rate above the physics rate",
+     edit("control_rate: 10", "control_rate: 200"), "control_rate: 200", ["sim.control_rate", "200"]),
+    # ---- cross-field rules ----
+    ("start-inside-obstacle.yaml", "the start pose inside a block",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [0.5, 0.0]}"), "  start:",
+     ["robot.start", "overlaps obstacle 'Obs1'", "obstacles[0]"]),
+    ("start-footprint-overlap.yaml", "start centre free but the 0.8 m footprint touches a block",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [1.1, 0.0]}"), "  start:",
+     ["robot.start", "overlaps obstacle 'Obs1'"]),
+    ("goal-inside-obstacle.yaml", "the goal inside a block",
+     edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [20.3, -0.2]}"), "  goal:",
+     ["robot.goal", "inside obstacle 'Obs1'", "(20, 0)"]),
+    ("goal-at-start.yaml", "the goal within goal_tolerance of the start",
+     edit("goal: {x: 20.0, y: 0.0}", "goal: {x: 0.2, y: 0.0}"), "  goal:", ["robot.goal", "goal_tolerance"]),
+    ("duplicate-obstacle-names.yaml", "two obstacles named Obs1",
+     edit("  - name: Obs2\n", "  - name: Obs1\n"), "  - name: Obs1",
+     ["obstacles[1].name", "duplicate obstacle name 'Obs1'", "obstacles[0]"]),
+    # ---- nesting and size ----
+    ("deep-nesting-lists.yaml", "a planner parameter nested 100 lists deep",
+     BASE + "planners:\n  cmpc:\n    weights: " + "[" * 100 + "1" + "]" * 100 + "\n", "    weights:",
+     ["nesting deeper than 64"]),
+    ("deep-nesting-maps.yaml", "80 nested flow maps",
+     BASE + "extra: " + "{a: " * 80 + "1" + "}" * 80 + "\n", "extra:", ["nesting deeper than 64"]),
+    ("alias-bomb.yaml", "aliases that expand to a billion nodes (\"billion laughs\")",
+     BASE + "".join(
+         "l%d: &l%d [%s]\n" % (i, i, ", ".join(["1"] * 10 if i == 0 else ["*l%d" % (i - 1)] * 10))
+         for i in range(9)), None, ["more than 1000000 YAML nodes"]),
+]
+
+# Files without expectation headers (their content cannot carry comments).
+RAW = [
+    ("empty.yaml", "an empty file (0 bytes)", b""),
+    ("binary-png.yaml", "binary content (a PNG signature and bytes)",
+     b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\x00\x00\x00\x10" + bytes(range(256))),
+    ("binary-nul.yaml", "a text file with a NUL byte in line 3",
+     b"name: x\nrobot:\n  length: 0.8\x00\n"),
+    ("invalid-utf8.yaml", "a Latin-1 byte (invalid UTF-8) in a name",
+     b"name: caf\xe9\nrobot: {}\n"),
+]
+
+# Made by the unit test at run time (too big to commit, or not a file).
+RUNTIME = [
+    ("(generated) a 17 MiB file", "larger than the 16 MiB input limit"),
+    ("(generated) 10001 obstacles", "more obstacles than the limit of 10000"),
+    ("(this folder) tests/data/bad/", "a directory instead of a file"),
+    ("(generated) a path that does not exist", "a missing file"),
+]
+
+
+def main():
+    for old in os.listdir(HERE):
+        if old.endswith(".yaml"):
+            os.remove(os.path.join(HERE, old))
+    for name, what, body, line_text, texts in CASES:
+        header = ["# Bad scenario: %s." % what]
+        if line_text is not None:
+            header_len = len(header) + 1 + len(texts)
+            idx = [i for i, l in enumerate(body.split("\n")) if l.startswith(line_text) or line_text in l]
+            assert idx, (name, line_text)
+            header.append("# expect-line: %d" % (header_len + idx[0] + 1))
+        else:
+            header_len = len(header) + len(texts)
+        header += ["# expect-text: %s" % t for t in texts]
+        assert len(header) == header_len, name
+        with open(os.path.join(HERE, name), "w", newline="\n") as f:
+            f.write("\n".join(header) + "\n" + body)
+    for name, what, data in RAW:
+        with open(os.path.join(HERE, name), "wb") as f:
+            f.write(data)
+    with open(os.path.join(HERE, "README.md"), "w") as f:
+        f.write("# Bad-input corpus: scenario files occnav must reject\n\n")
+        f.write("Every `.yaml` file here is a malformed scenario. Loading it (`load_scenario_file`,\n"
+                "`occnav validate`, `occnav run`) must fail with an input error (exit code 2) that names\n"
+                "the file, and where the error has one, the line, the key path and the offending value,\n"
+                "within a second. `tests/unit/scenario/bad_corpus_test.cpp` loads each one; files with\n"
+                "`# expect-line:` / `# expect-text:` header comments also have their message checked.\n\n"
+                "The files are written by `make_corpus.py` (edit it, then run `python3 make_corpus.py`).\n\n")
+        f.write("| file | what it tests |\n|---|---|\n")
+        for name, what, *_ in CASES:
+            f.write("| `%s` | %s |\n" % (name, what.replace("|", "\\|")))
+        for name, what, _ in RAW:
+            f.write("| `%s` | %s |\n" % (name, what))
+        for name, what in RUNTIME:
+            f.write("| %s | %s |\n" % (name, what))
+        f.write("\n%d files here plus %d cases generated by the test.\n" % (len(CASES) + len(RAW), len(RUNTIME)))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,4 @@
+# Bad scenario: no `robot` section.
+# expect-text: missing required key 'robot'
+name: x
+sim: {physics_rate: 100, control_rate: 10}
