@@ -1,0 +1,144 @@
+// Problem data of the branch-MPC solver: one shared horizon set-up and up to kMaxBranches branches
+// (paper Section IV-B, eqs. (cost), (Hkin), (Gobs), (Grisk), (consensus_)). Plain values with
+// fixed maximum capacities, so building, copying and solving a problem never touches the heap.
+//
+// Variables of one branch, ordered by stage (this ordering makes the Newton matrix
+// block-tridiagonal with 5×5 blocks, see block_tridiagonal.hpp):
+//
+//   stage k = 0 … N−1:  x_k = (v_k, ω_k, px_{k+1}, py_{k+1}, θ_{k+1})
+//                             └ input u(k) ┘ └──── state s(k+1) ────┘
+//
+// The state s(0) is the measured state: it is data, not a variable, and every branch shares it by
+// construction.
+//
+// Units: metres, seconds, radians; v in m/s, ω in rad/s. World frame as in core/geometry.hpp.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+
+namespace occnav::solver {
+
+// ---- capacities (the workspace is allocated once for these) ----
+inline constexpr int kMaxBranches = 8;         // branches of one problem
+inline constexpr int kMaxHorizon = 64;         // steps N
+inline constexpr int kMaxCirclesPerStep = 32;  // obstacle + risk circles of one branch
+
+// ---- dimensions ----
+inline constexpr int kNu = 2;  // input u = (v, ω)
+inline constexpr int kNs = 3;  // state s = (px, py, θ), eq. (robotstate)
+inline constexpr int kNx = 5;  // stage vector x_k = (u(k), s(k+1))
+inline constexpr int kNumInputLimits = 6;  // rows of the input-limit inequalities per stage (below)
+
+using State = Eigen::Matrix<double, kNs, 1>;        // (px m, py m, θ rad)
+using Input = Eigen::Matrix<double, kNu, 1>;        // (v m/s, ω rad/s)
+using StageVec = Eigen::Matrix<double, kNx, 1>;     // (v, ω, px, py, θ) of one stage
+using StageMat = Eigen::Matrix<double, kNx, kNx>;   // one 5×5 block of the Newton matrix
+
+// Index of each component inside a StageVec.
+inline constexpr int kIv = 0, kIw = 1, kIpx = 2, kIpy = 3, kItheta = 4;
+
+// Discrete unicycle, eq. (ctrl system detail): s(k+1) = f(s(k), u(k), Δt).
+inline State unicycle_step(const State& s, const Input& u, double dt) {
+  return State(s(0) + u(0) * dt * std::cos(s(2)), s(1) + u(0) * dt * std::sin(s(2)), s(2) + u(1) * dt);
+}
+
+// A keep-out circle moving at constant velocity: centre at step j is c(j) = c0 + vel·j·Δt, where
+// j = 0 is the measured state s(0). Used for eq. (Gobs) (visible obstacles, with their predicted
+// motion) and eq. (Grisk) (risk regions, vel = 0). The constraint at state s(j), j = 1 … N, is
+//   g = r² − ‖(px, py) − c(j)‖² ≤ 0        (m²)
+struct MovingCircle {
+  Eigen::Vector2d c0 = Eigen::Vector2d::Zero();   // centre at step 0, m
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // centre velocity, m/s
+  double r = 0.0;  // keep-out radius, m: already includes the robot's bounding radius and margin
+
+  Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
+};
+
+// One branch z: its constraint set and its consensus weight.
+struct BranchSpec {
+  // Circles of eq. (Gobs) (ρ_obs, λ_obs) and eq. (Grisk) (ρ_risk, λ_risk). Together at most
+  // kMaxCirclesPerStep; each applies at every state s(1) … s(N). Use add_obstacle / add_risk.
+  std::array<MovingCircle, kMaxCirclesPerStep> circles{};
+  int n_obstacles = 0;  // circles[0, n_obstacles) are obstacles
+  int n_risk = 0;       // circles[n_obstacles, n_obstacles + n_risk) are risk regions
+
+  Eigen::Vector2d guidance = Eigen::Vector2d::Zero();  // target g of C_guide at s(N), m
+
+  // Weight of this branch in the consensus average, eq. (consensus update): 1/N_z for CMPC (any
+  // equal values do, they are normalised), the belief probability for the control tree.
+  double consensus_weight = 1.0;
+
+  int n_circles() const { return n_obstacles + n_risk; }
+  // Appends a visible obstacle. Obstacles must be added before risk circles. Throws
+  // std::invalid_argument when full or called after add_risk.
+  void add_obstacle(const MovingCircle& c);
+  // Appends a static risk circle (eq. (Grisk)). Throws std::invalid_argument when full.
+  void add_risk(const Eigen::Vector2d& centre, double radius);
+};
+
+// Weights of eq. (cost). Exact form used (k = 0 … N−1, u(−1) = ProblemSpec::u_prev):
+//   J = Σ_k [ w_acc·( ((v_k − v_{k−1})/Δt)² + ((ω_k − ω_{k−1})/Δt)² ) + w_vel·(v_k − v_ref)² ]
+//       + w_guide·‖(px, py)(N) − g‖²
+// C_acc penalises the change of both inputs (the paper gives no formula; linear and yaw
+// acceleration share w_acc). C_guide is taken at the last predicted state s(N) (the paper writes
+// s(N−1) for the last of its N states; here s(0) is the measured one, so s(N) is the end).
+struct CostWeights {
+  double w_acc = 1.8;    // on (Δv/Δt)² and (Δω/Δt)², 1/(m/s²)² and 1/(rad/s²)²
+  double w_vel = 5.0;    // on (v − v_ref)², 1/(m/s)²
+  double w_guide = 3.5;  // on ‖p(N) − g‖², 1/m²
+};
+
+// Penalty coefficients ρ of eq. (ALM) (paper: all 1). ρ_cons lives in the consensus schedule
+// (SolverOptions) because the control-tree schedule changes it every iteration.
+struct Penalties {
+  double rho_kin = 1.0;    // kinematic equality H_kin, eq. (Hkin)
+  double rho_obs = 1.0;    // obstacle circles, eq. (Gobs)
+  double rho_risk = 1.0;   // risk circles, eq. (Grisk)
+  double rho_input = 1.0;  // input limits (below)
+};
+
+// Input limits, as linear inequalities of each stage (rows of λ_input, in this order):
+//   0: v − v_max ≤ 0          1: v_min − v ≤ 0
+//   2: ω − κ_max·v ≤ 0        3: −ω − κ_max·v ≤ 0       (|ω| ≤ κ_max·v, needs v_min ≥ 0)
+//   4: (v_k − v_{k−1}) − a_max·Δt ≤ 0                    5: (v_{k−1} − v_k) − a_max·Δt ≤ 0
+// Rows 4–5 exist only when a_max > 0 (otherwise they are skipped).
+struct InputLimits {
+  double v_min = 0.0;      // m/s, ≥ 0
+  double v_max = 2.5;      // m/s
+  double kappa_max = 2.0;  // max curvature tan(δ_max)/L, 1/m
+  double a_max = 0.0;      // |Δv/Δt| bound, m/s²; 0 disables it
+};
+
+// The whole problem of one solve.
+struct ProblemSpec {
+  int horizon = 24;      // N, steps (1 … kMaxHorizon)
+  double dt = 0.25;      // Δt, s
+  // N_c of eq. (consensus_): branches agree on the first N_c steps of motion, the states
+  // s(1) … s(N_c) (stages 0 … N_c−1). The paper's k ∈ I_0^{N_c−1} is read this way because s(0)
+  // is the measured state, shared by construction. 0 disables consensus (CMPC-0). Also used as the
+  // control tree's trunk length.
+  int n_consensus = 8;
+  // Also require the inputs u(0) … u(N_c−1) to agree (off in the paper, where only s is shared;
+  // agreeing states with a shared s(0) make u(0) agree up to the kinematic residual).
+  bool consensus_on_inputs = false;
+
+  State s0 = State::Zero();      // measured state s(0)
+  Input u_prev = Input::Zero();  // input applied before s(0), for C_acc at k = 0
+  double v_ref = 1.8;            // reference speed of C_vel, m/s
+
+  CostWeights weights;
+  Penalties penalties;
+  InputLimits limits;
+
+  std::array<BranchSpec, kMaxBranches> branches{};
+  int n_branches = 1;  // 1 … kMaxBranches
+
+  // Throws std::invalid_argument naming the offending field when the data are out of range or
+  // not finite (bad set-up is an exception; solver outcomes are data, see SolveReport).
+  void validate() const;
+};
+
+}  // namespace occnav::solver

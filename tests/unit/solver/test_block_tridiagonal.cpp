@@ -1,0 +1,67 @@
+// The block-tridiagonal Cholesky equals a dense Eigen LDLT solve.
+#include "occnav/planning/solver/block_tridiagonal.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace occnav::solver {
+namespace {
+
+TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> nd;
+  for (int n : {1, 2, 7, 24, kMaxHorizon}) {
+    std::array<StageMat, kMaxHorizon> d, e;
+    std::array<StageVec, kMaxHorizon> b, x;
+    // H = AᵀA + I with A block lower bidiagonal: SPD and block-tridiagonal by construction.
+    std::array<StageMat, kMaxHorizon> a_diag, a_sub;
+    for (int k = 0; k < n; ++k) {
+      a_diag[k] = StageMat::NullaryExpr([&](Eigen::Index, Eigen::Index) { return nd(rng); });
+      a_sub[k] = StageMat::NullaryExpr([&](Eigen::Index, Eigen::Index) { return nd(rng); });
+      b[k] = StageVec::NullaryExpr([&](Eigen::Index) { return nd(rng); });
+    }
+    // A's block row k: a_sub[k] at column k−1, a_diag[k] at column k.
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+    for (int k = 0; k < n; ++k) {
+      A.block<5, 5>(5 * k, 5 * k) = a_diag[k];
+      if (k > 0) A.block<5, 5>(5 * k, 5 * (k - 1)) = a_sub[k];
+    }
+    const Eigen::MatrixXd H = A.transpose() * A + Eigen::MatrixXd::Identity(5 * n, 5 * n);
+    for (int k = 0; k < n; ++k) {
+      d[k] = H.block<5, 5>(5 * k, 5 * k);
+      if (k > 0) e[k] = H.block<5, 5>(5 * k, 5 * (k - 1));
+    }
+    // Everything outside the three block diagonals is zero.
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        if (std::abs(i - j) > 1) {
+          ASSERT_EQ((H.block<5, 5>(5 * i, 5 * j).norm()), 0.0);
+        }
+      }
+
+    const double damping = 0.25;
+    BlockTridiagonalFactor f;
+    ASSERT_TRUE(factor_block_tridiagonal(d.data(), e.data(), n, damping, f));
+    solve_block_tridiagonal(f, b.data(), x.data());
+
+    Eigen::VectorXd rhs(5 * n);
+    for (int k = 0; k < n; ++k) rhs.segment<5>(5 * k) = b[k];
+    const Eigen::MatrixXd Hd = H + damping * Eigen::MatrixXd::Identity(5 * n, 5 * n);
+    const Eigen::VectorXd ref = Hd.ldlt().solve(rhs);
+    double err = 0.0;
+    for (int k = 0; k < n; ++k) err = std::max(err, (x[k] - ref.segment<5>(5 * k)).cwiseAbs().maxCoeff());
+    EXPECT_LT(err, 1e-9 * std::max(1.0, ref.cwiseAbs().maxCoeff())) << "n = " << n;
+  }
+}
+
+TEST(BlockTridiagonal, ReportsIndefiniteMatrix) {
+  std::array<StageMat, 2> d{StageMat::Identity(), -StageMat::Identity()}, e{StageMat::Zero(), StageMat::Zero()};
+  BlockTridiagonalFactor f;
+  EXPECT_FALSE(factor_block_tridiagonal(d.data(), e.data(), 2, 0.0, f));
+  EXPECT_TRUE(factor_block_tridiagonal(d.data(), e.data(), 2, 2.0, f));  // damping rescues it
+}
+
+}  // namespace
+}  // namespace occnav::solver

@@ -1,0 +1,112 @@
+// The augmented Lagrangian's gradient against central finite differences, and the Gauss-Newton
+// Hessian's structure.
+#include "occnav/planning/solver/lagrangian.hpp"
+#include "solver_test_problems.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace occnav::solver {
+namespace {
+
+// A branch point near active circles, with non-zero multipliers and a consensus target.
+struct Fixture {
+  ProblemSpec p = testing::three_branch(10);
+  std::array<StageVec, kMaxHorizon> x{}, target{};
+  BranchDuals duals;
+  ConsensusTerm cons;
+
+  explicit Fixture(int branch, bool with_accel_limit) {
+    if (with_accel_limit) p.limits.a_max = 1.0;
+    std::mt19937 rng(11);
+    std::normal_distribution<double> nd(0.0, 1.0);
+    State s = p.s0;
+    for (int k = 0; k < p.horizon; ++k) {
+      const Input u(1.0 + 0.6 * nd(rng), 0.4 * nd(rng));
+      s = unicycle_step(s, u, p.dt);
+      x[k] << u, s + 0.05 * State(nd(rng), nd(rng), nd(rng));  // off the dynamics: H_kin ≠ 0
+      target[k] = x[k] + 0.1 * StageVec::NullaryExpr([&](Eigen::Index) { return nd(rng); });
+    }
+    duals.set_zero();
+    for (int k = 0; k < p.horizon; ++k) {
+      duals.kin[k] = 0.3 * State(nd(rng), nd(rng), nd(rng));
+      for (int j = 0; j < p.branches[branch].n_circles(); ++j) duals.circle[k][j] = (k + j) % 3 == 0 ? 0.2 : 0.0;
+      for (int i = 0; i < kNumInputLimits; ++i) duals.input[k](i) = (k + i) % 4 == 0 ? 0.1 : 0.0;
+      duals.cons[k] = 0.2 * StageVec::NullaryExpr([&](Eigen::Index) { return nd(rng); });
+    }
+    cons.target = target.data();
+    cons.n_steps = p.n_consensus;
+    cons.rho = 1.0;
+    cons.mask = consensus_mask(p);
+  }
+};
+
+void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule) {
+  Fixture f(branch, with_accel_limit);
+  const int n = f.p.horizon;
+  std::array<StageVec, kMaxHorizon> grad;
+  std::array<StageMat, kMaxHorizon> d, e;
+  const double l = linearize(f.p, branch, f.x.data(), f.duals, f.cons, rule, grad.data(), d.data(), e.data());
+  EXPECT_DOUBLE_EQ(l, lagrangian(f.p, branch, f.x.data(), f.duals, f.cons, rule));
+  const double h = 1e-6;
+  double max_err = 0.0, max_g = 0.0;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < kNx; ++i) {
+      auto xp = f.x, xm = f.x;
+      xp[k](i) += h;
+      xm[k](i) -= h;
+      const double fd = (lagrangian(f.p, branch, xp.data(), f.duals, f.cons, rule) -
+                         lagrangian(f.p, branch, xm.data(), f.duals, f.cons, rule)) / (2.0 * h);
+      max_err = std::max(max_err, std::abs(fd - grad[k](i)));
+      max_g = std::max(max_g, std::abs(grad[k](i)));
+    }
+  EXPECT_LT(max_err, 1e-5 * std::max(1.0, max_g)) << "max |∇L| = " << max_g;
+}
+
+TEST(Lagrangian, GradientMatchesFiniteDifferences) {
+  for (int branch : {0, 2})
+    for (bool accel : {false, true})
+      for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) check_gradient(branch, accel, rule);
+}
+
+TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
+  Fixture f(2, true);
+  const int n = f.p.horizon;
+  std::array<StageVec, kMaxHorizon> grad;
+  std::array<StageMat, kMaxHorizon> d, e;
+  linearize(f.p, 2, f.x.data(), f.duals, f.cons, PenaltyRule::kPositive, grad.data(), d.data(), e.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+  for (int k = 0; k < n; ++k) {
+    H.block<5, 5>(5 * k, 5 * k) = d[k];
+    if (k > 0) {
+      H.block<5, 5>(5 * k, 5 * (k - 1)) = e[k];
+      H.block<5, 5>(5 * (k - 1), 5 * k) = e[k].transpose();
+    }
+  }
+  for (int k = 0; k < n; ++k) EXPECT_LT((d[k] - d[k].transpose()).norm(), 1e-12);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
+}
+
+TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
+  ProblemSpec p = testing::straight_run();
+  std::array<StageVec, kMaxHorizon> x;
+  State s = p.s0;
+  for (int k = 0; k < p.horizon; ++k) {
+    const Input u(1.0, 0.1);
+    s = unicycle_step(s, u, p.dt);
+    x[k] << u, s;
+  }
+  const Feasibility f = feasibility(p, 0, x.data());
+  EXPECT_LT(f.kin, 1e-12);
+  EXPECT_EQ(f.circle, 0.0);
+  EXPECT_LE(f.input, 0.0);
+  // A circle over the path is reported with its penetration depth, metres.
+  p.branches[0].add_obstacle({{x[3](kIpx), x[3](kIpy) + 0.2}, {0.0, 0.0}, 0.5});
+  EXPECT_NEAR(feasibility(p, 0, x.data()).circle, 0.3, 1e-12);
+}
+
+}  // namespace
+}  // namespace occnav::solver
