@@ -32,6 +32,7 @@ struct EpisodeResult {
   std::string planner;
   std::uint64_t seed = 0;
   ParamSet params;                     // resolved planner parameters
+  std::vector<std::pair<std::string, std::string>> overrides;  // the "--set" pairs applied
   EpisodeMetrics metrics;
   EpisodeRecord record;
   std::string status = "ok";           // "ok", or "error: ..." when the episode could not finish

@@ -31,6 +31,10 @@ struct TraceRow {
   PlanStatus status = PlanStatus::kOpenLoop;
   double clearance = 0.0;    // distance from the footprint to the nearest obstacle box, m
   int visible_count = 0;
+  // False for the last row of an episode: it records the final state (goal reached, time limit,
+  // collision with stop_on_collision, error) without a plan() call, so its plan fields are empty
+  // and it does not count as a control step. Its a_lat is 0 unless it falls on a control step.
+  bool planned = true;
 };
 
 enum class EventKind { kFirstSeen, kMoverStarted, kCollision, kClosestApproach, kGoalReached };

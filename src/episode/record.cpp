@@ -1,0 +1,16 @@
+#include "occnav/episode/record.hpp"
+
+namespace occnav {
+
+const char* to_string(EventKind k) {
+  switch (k) {
+    case EventKind::kFirstSeen: return "first_seen";
+    case EventKind::kMoverStarted: return "mover_started";
+    case EventKind::kCollision: return "collision";
+    case EventKind::kClosestApproach: return "closest_approach";
+    case EventKind::kGoalReached: return "goal_reached";
+  }
+  return "unknown";
+}
+
+}  // namespace occnav
