@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "occnav/core/rng.hpp"
+#include "occnav/planners/branch_common.hpp"
 #include "occnav/planning/prediction.hpp"
 
 namespace occnav {
@@ -144,36 +145,20 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
 
 void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   solver_.reset();
-  last_good_inputs_.clear();
-  last_good_t_ = -1.0;
-  fallback_count_ = 0;
+  fallback_.reset();
 }
 
 void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
   const double inflate = robot.bounding_radius() + safety_margin_;
-  problem_.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
-  problem_.u_prev = solver::Input(obs.v, obs.omega);
-  problem_.v_ref = v_ref_param_ < 0.0 ? obs.v_ref : v_ref_param_;
-  problem_.limits.v_min = std::max(0.0, robot.min_speed);
-  problem_.limits.v_max = robot.max_speed;
-  problem_.limits.kappa_max = std::tan(robot.max_steer) / robot.wheelbase;
-  problem_.limits.a_max = robot.max_accel;
+  branch::set_measured_state(obs, v_ref_param_, problem_);
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
   select_occluded_regions(obs, risk_params_.regions, regions_);
 
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
-  obstacle_order_.clear();
-  for (int i = 0; i < static_cast<int>(obs.obstacles.size()); ++i) {
-    const auto& o = obs.obstacles[i];
-    if (distance(o.bound.c, obs.pose.p) - o.bound.r <= obstacle_range_) obstacle_order_.push_back(i);
-  }
-  std::stable_sort(obstacle_order_.begin(), obstacle_order_.end(), [&](int a, int b) {
-    return distance(obs.obstacles[a].bound.c, obs.pose.p) - obs.obstacles[a].bound.r <
-           distance(obs.obstacles[b].bound.c, obs.pose.p) - obs.obstacles[b].bound.r;
-  });
+  branch::obstacles_in_range(obs, obstacle_range_, obstacle_order_);
 
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
@@ -186,15 +171,7 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
       compute_risk_regions(obs, regions_, branch_vobs_[z], risk_params_, branch_risk_[z]);
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 2);
     branch_risk_[z].resize(risk_n);
-    const int obstacle_room = solver::kMaxCirclesPerStep - risk_n;
-    for (int i = 0; i < static_cast<int>(obstacle_order_.size()) && i < obstacle_room; ++i) {
-      const auto& o = obs.obstacles[obstacle_order_[i]];
-      solver::MovingCircle c;
-      c.c0 = Eigen::Vector2d(o.bound.c.x, o.bound.c.y);
-      c.vel = Eigen::Vector2d(o.velocity.x, o.velocity.y);
-      c.r = o.bound.r + inflate;
-      b.add_obstacle(c);
-    }
+    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, b);
     for (const RiskCircle& rc : branch_risk_[z])
       b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate);
   }
@@ -218,49 +195,11 @@ void CmpcPlanner::fill_plan(const Observation& obs, const solver::SolveReport& r
     PlannedTrajectory& t = out.branches[z];
     t.label = branch_label(branch_vobs_[z]);
     t.probability = 1.0 / problem_.n_branches;
-    t.states.resize(horizon_ + 1);
-    t.inputs.resize(horizon_);
-    for (int k = 0; k <= horizon_; ++k) {
-      const solver::State s = solver_.state(z, k);
-      t.states[k] = {{s(0), s(1)}, s(2)};
-    }
-    for (int k = 0; k < horizon_; ++k) {
-      const solver::Input u = solver_.input(z, k);
-      t.inputs[k] = {u(0), u(1)};
-    }
+    branch::copy_trajectory(solver_, z, horizon_, t);
     for (const RiskCircle& rc : branch_risk_[z]) out.risk_regions.push_back({z, rc.circle});
   }
-  for (const OccludedRegion& r : regions_) {
-    if (r.lines.robot_inside) continue;
-    out.occluded_regions.push_back({r.apex, r.world_angle(1), r.world_angle(0), r.occluder, obs.sensor.range});
-  }
-  PlanTelemetry& tel = out.telemetry;
-  tel.solve_ms = rep.solve_time_s * 1e3;
-  tel.iterations = rep.iterations;
-  tel.primal_residual = rep.primal_residual;
-  tel.dual_residual = rep.dual_residual;
-  tel.max_violation = rep.max_violation;
-  tel.converged = rep.converged;
-}
-
-void CmpcPlanner::fallback(const Observation& obs, Plan& out) {
-  // Brake at the deceleration limit along the last good plan's yaw-rate profile.
-  const RobotSpec& r = *obs.robot;
-  const double v = std::max(0.0, obs.v - r.max_decel * obs.control_period);
-  double omega = 0.0;
-  if (!last_good_inputs_.empty() && last_good_t_ >= 0.0) {
-    const int k = static_cast<int>(std::floor((obs.t - last_good_t_) / dt_));
-    if (k >= 0 && k < static_cast<int>(last_good_inputs_.size())) {
-      // Keep the planned path curvature ω/v at the lower speed.
-      const Vec2 u = last_good_inputs_[k];
-      omega = u.x > 1e-6 ? u.y / u.x * v : 0.0;
-    }
-  }
-  out.v_cmd = v;
-  out.omega_cmd = omega;
-  out.status = PlanStatus::kFallback;
-  out.telemetry.fallback = true;
-  ++fallback_count_;
+  for (const OccludedRegion& r : regions_) branch::record_occluded_region(r, obs, out);
+  branch::copy_telemetry(rep, out.telemetry);
 }
 
 void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
@@ -283,7 +222,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   }
   if (rep == nullptr) {
     solver_.reset();
-    fallback(obs, out);
+    fallback_.apply(obs, out);
     return;
   }
   fill_plan(obs, *rep, out);
@@ -291,7 +230,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   const bool usable = rep->finite && (rep->converged || rep->max_violation <= o.feasibility_tol);
   if (!usable) {
     if (!rep->finite) solver_.reset();
-    fallback(obs, out);
+    fallback_.apply(obs, out);
     return;
   }
 
@@ -299,25 +238,14 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   // branch the rule picks when there is no consensus.
   const int pick = pick_executed_branch();
   out.executed_branch = std::max(pick, 0);
-  solver::Input u0 = solver::Input::Zero();
-  if (pick >= 0) {
-    u0 = solver_.input(pick, 0);
-  } else {
-    for (int z = 0; z < problem_.n_branches; ++z) u0 += solver_.input(z, 0);
-    u0 /= problem_.n_branches;
-  }
+  const solver::Input u0 = pick >= 0 ? solver::Input(solver_.input(pick, 0))
+                                      : branch::weighted_first_input(solver_, problem_);
   out.v_cmd = u0(0);
   out.omega_cmd = u0(1);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
 
   // Remember this plan's inputs for a later fallback.
-  const int keep = std::max(pick, 0);
-  last_good_inputs_.resize(horizon_);
-  for (int k = 0; k < horizon_; ++k) {
-    const solver::Input u = solver_.input(keep, k);
-    last_good_inputs_[k] = {u(0), u(1)};
-  }
-  last_good_t_ = obs.t;
+  fallback_.remember(solver_, std::max(pick, 0), horizon_, obs.t, dt_);
 }
 
 }  // namespace occnav

@@ -1,6 +1,7 @@
 #include "occnav/planning/registry.hpp"
 
 #include "occnav/planners/cmpc.hpp"
+#include "occnav/planners/control_tree.hpp"
 #include "occnav/planners/tracker.hpp"
 
 namespace occnav {
@@ -9,10 +10,11 @@ const std::vector<PlannerInfo>& planner_registry() {
   // Fixed order: the paper's Table I order, then the sanity baseline.
   static const std::vector<PlannerInfo> registry = [] {
     std::vector<PlannerInfo> r;
-    r.push_back(cmpc_info());
-    r.push_back(cmpc0_info());
+    r.push_back(control_tree_info());
     r.push_back(mpc_best_info());
     r.push_back(mpc_worst_info());
+    r.push_back(cmpc0_info());
+    r.push_back(cmpc_info());
     r.push_back(tracker_info());
     return r;
   }();

@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "occnav/planners/branch_common.hpp"
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/occlusion.hpp"
 #include "occnav/planning/registry.hpp"
@@ -60,7 +61,6 @@ class CmpcPlanner final : public Planner {
   void build_problem(const Observation& obs, const GuidanceResult& guide);
   int pick_executed_branch() const;
   void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
-  void fallback(const Observation& obs, Plan& out);
 
   std::string name_;
   // Resolved parameters (read once from params_).
@@ -82,10 +82,7 @@ class CmpcPlanner final : public Planner {
   std::vector<RiskCircle> risk_scratch_;
   std::vector<std::vector<RiskCircle>> branch_risk_;  // per branch, for the plan record
   std::vector<int> obstacle_order_;
-  // Last good plan (for the fallback): inputs from the step it was computed.
-  std::vector<Vec2> last_good_inputs_;
-  double last_good_t_ = -1.0;
-  int fallback_count_ = 0;
+  branch::BrakingFallback fallback_;  // last good plan, braking command, fallback count
 };
 
 }  // namespace occnav

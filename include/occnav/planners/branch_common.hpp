@@ -1,0 +1,62 @@
+// Pieces shared by the planners built on the branch solver (cmpc family, control-tree): turning an
+// Observation into the common parts of a solver::ProblemSpec, copying a solution into the Plan
+// record, the executed first input, and the braking fallback. Each planner keeps its own branch
+// construction; only the mathematics that is the same lives here.
+#pragma once
+
+#include <vector>
+
+#include "occnav/planning/observation.hpp"
+#include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/plan.hpp"
+#include "occnav/planning/solver/consensus_solver.hpp"
+
+namespace occnav::branch {
+
+// Measured state s(0), previous input u(−1), reference speed (`v_ref_param` < 0 takes the
+// observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.
+void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
+
+// Indices into obs.obstacles of the visible obstacles whose bounding circle comes within `range`
+// of the robot's centre, nearest first (ties keep the observation's order). `order` is cleared.
+void obstacles_in_range(const Observation& obs, double range, std::vector<int>& order);
+
+// Appends the first `room` obstacles of `order` to `b` as keep-out circles moving at their
+// observed velocity (constant-velocity prediction, eq. Gobs); radius = bounding radius + `inflate`.
+void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
+                           solver::BranchSpec& b);
+
+// Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
+// probability are left to the caller).
+void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t);
+
+// Appends the record of `r` (skipped when the robot is inside the occluder's circle: no cone).
+void record_occluded_region(const OccludedRegion& r, const Observation& obs, Plan& out);
+
+// Solve time, iterations, residuals, violation and convergence of `rep`.
+void copy_telemetry(const solver::SolveReport& rep, PlanTelemetry& tel);
+
+// Σ_z w_z·u_z(0) / Σ_z w_z with w_z = BranchSpec::consensus_weight: the first input of the
+// consensus segment (the branches agree on it to the ADMM tolerance when N_c > 0).
+solver::Input weighted_first_input(const solver::ConsensusSolver& solver, const solver::ProblemSpec& p);
+
+// The braking fallback: speed reduced by the car's deceleration limit over one control period,
+// keeping the curvature ω/v of the last good plan's input at the current time (straight when
+// there is none), status kFallback, counted.
+class BrakingFallback {
+ public:
+  void reset();
+  // Remembers branch `z`'s inputs of a good plan computed at time `t` with step `dt`.
+  void remember(const solver::ConsensusSolver& solver, int z, int horizon, double t, double dt);
+  // Writes the braking command into `out` and counts it.
+  void apply(const Observation& obs, Plan& out);
+  int count() const { return count_; }
+
+ private:
+  std::vector<Vec2> inputs_;  // (v m/s, ω rad/s) per step of the last good plan
+  double t_ = -1.0;           // its time, s (< 0: none)
+  double dt_ = 0.25;          // its step, s
+  int count_ = 0;
+};
+
+}  // namespace occnav::branch

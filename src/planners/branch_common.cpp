@@ -1,0 +1,117 @@
+#include "occnav/planners/branch_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace occnav::branch {
+
+void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p) {
+  const RobotSpec& robot = *obs.robot;
+  p.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
+  p.u_prev = solver::Input(obs.v, obs.omega);
+  p.v_ref = v_ref_param < 0.0 ? obs.v_ref : v_ref_param;
+  p.limits.v_min = std::max(0.0, robot.min_speed);
+  p.limits.v_max = robot.max_speed;
+  p.limits.kappa_max = std::tan(robot.max_steer) / robot.wheelbase;
+  p.limits.a_max = robot.max_accel;
+}
+
+void obstacles_in_range(const Observation& obs, double range, std::vector<int>& order) {
+  order.clear();
+  for (int i = 0; i < static_cast<int>(obs.obstacles.size()); ++i) {
+    const auto& o = obs.obstacles[i];
+    if (distance(o.bound.c, obs.pose.p) - o.bound.r <= range) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return distance(obs.obstacles[a].bound.c, obs.pose.p) - obs.obstacles[a].bound.r <
+           distance(obs.obstacles[b].bound.c, obs.pose.p) - obs.obstacles[b].bound.r;
+  });
+}
+
+void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
+                           solver::BranchSpec& b) {
+  for (int i = 0; i < static_cast<int>(order.size()) && i < room; ++i) {
+    const auto& o = obs.obstacles[order[i]];
+    solver::MovingCircle c;
+    c.c0 = Eigen::Vector2d(o.bound.c.x, o.bound.c.y);
+    c.vel = Eigen::Vector2d(o.velocity.x, o.velocity.y);
+    c.r = o.bound.r + inflate;
+    b.add_obstacle(c);
+  }
+}
+
+void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t) {
+  t.states.resize(horizon + 1);
+  t.inputs.resize(horizon);
+  for (int k = 0; k <= horizon; ++k) {
+    const solver::State s = solver.state(z, k);
+    t.states[k] = {{s(0), s(1)}, s(2)};
+  }
+  for (int k = 0; k < horizon; ++k) {
+    const solver::Input u = solver.input(z, k);
+    t.inputs[k] = {u(0), u(1)};
+  }
+}
+
+void record_occluded_region(const OccludedRegion& r, const Observation& obs, Plan& out) {
+  if (r.lines.robot_inside) return;
+  out.occluded_regions.push_back({r.apex, r.world_angle(1), r.world_angle(0), r.occluder, obs.sensor.range});
+}
+
+void copy_telemetry(const solver::SolveReport& rep, PlanTelemetry& tel) {
+  tel.solve_ms = rep.solve_time_s * 1e3;
+  tel.iterations = rep.iterations;
+  tel.primal_residual = rep.primal_residual;
+  tel.dual_residual = rep.dual_residual;
+  tel.max_violation = rep.max_violation;
+  tel.converged = rep.converged;
+}
+
+solver::Input weighted_first_input(const solver::ConsensusSolver& solver, const solver::ProblemSpec& p) {
+  solver::Input u0 = solver::Input::Zero();
+  double w_sum = 0.0;
+  for (int z = 0; z < p.n_branches; ++z) {
+    const double w = p.branches[z].consensus_weight;
+    u0 += w * solver.input(z, 0);
+    w_sum += w;
+  }
+  return u0 / w_sum;
+}
+
+void BrakingFallback::reset() {
+  inputs_.clear();
+  t_ = -1.0;
+  count_ = 0;
+}
+
+void BrakingFallback::remember(const solver::ConsensusSolver& solver, int z, int horizon, double t, double dt) {
+  inputs_.resize(horizon);
+  for (int k = 0; k < horizon; ++k) {
+    const solver::Input u = solver.input(z, k);
+    inputs_[k] = {u(0), u(1)};
+  }
+  t_ = t;
+  dt_ = dt;
+}
+
+void BrakingFallback::apply(const Observation& obs, Plan& out) {
+  // Brake at the deceleration limit along the last good plan's yaw-rate profile.
+  const RobotSpec& r = *obs.robot;
+  const double v = std::max(0.0, obs.v - r.max_decel * obs.control_period);
+  double omega = 0.0;
+  if (!inputs_.empty() && t_ >= 0.0) {
+    const int k = static_cast<int>(std::floor((obs.t - t_) / dt_));
+    if (k >= 0 && k < static_cast<int>(inputs_.size())) {
+      // Keep the planned path curvature ω/v at the lower speed.
+      const Vec2 u = inputs_[k];
+      omega = u.x > 1e-6 ? u.y / u.x * v : 0.0;
+    }
+  }
+  out.v_cmd = v;
+  out.omega_cmd = omega;
+  out.status = PlanStatus::kFallback;
+  out.telemetry.fallback = true;
+  ++count_;
+}
+
+}  // namespace occnav::branch
