@@ -85,7 +85,9 @@ struct Scenario {
   SensorSpec sensor;
   std::vector<Vec2> reference_path;        // polyline, at least two points (default start→goal)
   std::vector<ObstacleSpec> obstacles;
-  Vec2 default_obstacle_size{1.5, 1.5};    // hypothesised-obstacle size for planners, m
+  // Size of obstacles the file gives without one, and of the obstacle planners hypothesise
+  // behind an occluder, m (paper: 1.5 m blocks).
+  Vec2 default_obstacle_size{1.5, 1.5};
   SimSpec sim;
   std::uint64_t seed = 1;
   // Planner parameter overrides, per planner name ("*" applies to every planner that has the key).

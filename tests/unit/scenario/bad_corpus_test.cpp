@@ -20,6 +20,13 @@ namespace {
 
 const fs::path kBadDir = fs::path(OCCNAV_TEST_DATA) / "bad";
 
+// "Within a second" holds for optimised builds; sanitizer and -O0 builds run several times slower.
+#if defined(__SANITIZE_ADDRESS__) || !defined(__OPTIMIZE__)
+constexpr double kTimeLimit = 10.0;  // s
+#else
+constexpr double kTimeLimit = 1.0;  // s
+#endif
+
 struct Expectation {
   int line = 0;                    // 0: not checked
   std::vector<std::string> texts;  // substrings of the message
@@ -37,7 +44,7 @@ Expectation read_expectation(const fs::path& file) {
 }
 
 // Loads `path` and returns the InputError message (fails the test when nothing is thrown or the
-// load takes a second or more).
+// load takes kTimeLimit or more).
 std::string rejection_of(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string message;
@@ -48,7 +55,7 @@ std::string rejection_of(const std::string& path) {
     message = e.what();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(seconds, 1.0) << path;
+  EXPECT_LT(seconds, kTimeLimit) << path;
   return message;
 }
 
