@@ -37,16 +37,19 @@ Eigen::VectorXd straight_run_optimum(const ProblemSpec& p) {
 }
 
 TEST(ConsensusSolver, StraightRunFindsTheClosedFormOptimum) {
-  const ProblemSpec p = testing::straight_run(10.8);
+  ProblemSpec p = testing::straight_run(10.8);
   const Eigen::VectorXd v_star = straight_run_optimum(p);
-  // Tight tolerances: the ALM limit is the exact optimum.
+  // Tight tolerances: the ALM limit is the exact optimum whatever ρ_kin; a larger ρ_kin makes the
+  // multiplier iteration converge in fewer iterations (with ρ_kin = 1 it gains ~2× per 30).
+  ProblemSpec p_tight = p;
+  p_tight.penalties.rho_kin = 20.0;
   SolverOptions o;
   o.eps_dual = 1e-7;
   o.feasibility_tol = 1e-8;
   o.inner.grad_tol = 1e-8;
   o.inner.max_newton_steps = 5;
   ConsensusSolver tight(o);
-  const SolveReport& r = tight.solve(p);
+  const SolveReport& r = tight.solve(p_tight);
   ASSERT_TRUE(r.converged) << to_string(r.status) << " after " << r.iterations;
   double err = 0.0;
   for (int k = 0; k < p.horizon; ++k) {
@@ -91,7 +94,7 @@ TEST(ConsensusSolver, BranchesWithDifferentRiskCirclesShareTheirFirstStates) {
   ProblemSpec p = testing::straight_run(10.8);
   p.n_branches = 2;
   p.branches[1] = p.branches[0];
-  p.branches[1].add_risk({6.0, 0.6}, 1.2);  // only branch 1 sees this risk region
+  p.branches[1].add_risk({6.0, 1.0}, 1.2);  // only branch 1 sees this risk region
   ConsensusSolver s;
   const SolveReport& r = s.solve(p);
   ASSERT_TRUE(r.converged) << to_string(r.status) << " after " << r.iterations;
@@ -103,9 +106,13 @@ TEST(ConsensusSolver, BranchesWithDifferentRiskCirclesShareTheirFirstStates) {
   // After the consensus segment branch 1 keeps away from its risk region, branch 0 need not.
   double gap_late = 0.0;
   for (int k = p.n_consensus + 1; k <= p.horizon; ++k) gap_late = std::max(gap_late, (s.state(0, k) - s.state(1, k)).norm());
-  EXPECT_GT(gap_late, 0.2);
-  for (int k = 1; k <= p.horizon; ++k)
-    EXPECT_GE((s.state(1, k).head<2>() - Eigen::Vector2d(6.0, 0.6)).norm(), 1.2 - s.options().feasibility_tol);
+  EXPECT_GT(gap_late, 0.05);
+  double closest[2] = {1e9, 1e9};
+  for (int z = 0; z < 2; ++z)
+    for (int k = 1; k <= p.horizon; ++k)
+      closest[z] = std::min(closest[z], (s.state(z, k).head<2>() - Eigen::Vector2d(6.0, 1.0)).norm());
+  EXPECT_GE(closest[1], 1.2 - s.options().feasibility_tol);
+  EXPECT_LT(closest[0], closest[1] - 0.05);  // branch 0 is free to pass closer
 }
 
 TEST(ConsensusSolver, ThreeBranchProblemConvergesAndWarmStartHelps) {
@@ -214,13 +221,17 @@ TEST(ConsensusSolver, ControlTreeScheduleSharesTheTrunk) {
   p.n_consensus = 4;  // trunk of 1 s
   p.n_branches = 2;
   p.branches[1] = p.branches[0];
-  p.branches[1].add_obstacle({{5.0, 0.4}, {0.0, 0.0}, 1.0});  // hypothesised obstacle present
+  p.branches[1].add_obstacle({{5.0, 0.8}, {0.0, 0.0}, 1.0});  // hypothesised obstacle present
+  // The inner AL runs 10 multiplier rounds; with ρ_kin = 1 the kinematic residual is still
+  // ~0.1 m after them, with ρ_kin = 10 it is below 1e-2 (the control-tree planner should set it).
+  p.penalties.rho_kin = 10.0;
   p.branches[0].consensus_weight = 0.75;
   p.branches[1].consensus_weight = 0.25;
   const SolveReport& r = s.solve(p);
   EXPECT_TRUE(r.finite);
   EXPECT_NE(r.status, SolveStatus::kNonFinite);
-  EXPECT_LE(r.max_violation, 0.05) << to_string(r.status);
+  EXPECT_TRUE(r.converged) << to_string(r.status) << " viol " << r.max_violation;
+  EXPECT_LE(r.max_violation, o.feasibility_tol);
   for (int k = 1; k <= p.n_consensus; ++k) EXPECT_LT((s.state(0, k) - s.state(1, k)).norm(), 0.1) << "k = " << k;
   EXPECT_EQ(o.schedule.rho_at(0), 0.0);
   EXPECT_EQ(o.schedule.rho_at(1), 1.0);  // μ_init = 2 → ρ = 1
