@@ -6,3 +6,16 @@ if(benchmark_FOUND AND TARGET occnav_render)
   add_executable(bench_render bench_render.cpp)
   target_link_libraries(bench_render PRIVATE occnav_render benchmark::benchmark occnav_warnings)
 endif()
+
+# ---- solver (issue 3): 3-branch N = 24 consensus solve, warm-started, target ≲ 1 ms median ----
+if(benchmark_FOUND)
+  add_executable(bench_solver bench_solver.cpp)
+  target_link_libraries(bench_solver PRIVATE occnav_planning benchmark::benchmark occnav_warnings)
+  target_include_directories(bench_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/solver)  # shared test problems
+endif()
+
+# ---- Ipopt oracle (issue 7): occnav's consensus ADMM vs Ipopt on recorded CMPC problems ----
+if(TARGET occnav_oracle)
+  add_executable(bench_ipopt_compare ipopt_compare.cpp)
+  target_link_libraries(bench_ipopt_compare PRIVATE occnav_oracle occnav_sweep occnav_warnings)
+endif()

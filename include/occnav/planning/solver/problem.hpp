@@ -93,6 +93,10 @@ struct CostWeights {
 
 // Penalty coefficients ρ of eq. (ALM) (paper: all 1). ρ_cons lives in the consensus schedule
 // (SolverOptions) because the control-tree schedule changes it every iteration.
+// Measured (tests/bench/bench_solver, 3 branches, 10 circles): with ρ_kin = 1 the multiplier
+// iteration of H_kin is slow against the cost curvature (w_acc/Δt² ≈ 29): a cold solve needs ~40
+// ADMM iterations and the kinematic residual, not the paper's tolerances, decides convergence;
+// ρ_kin = 10 needs ~10 cold and 1 warm. The optimum is the same for any ρ.
 struct Penalties {
   double rho_kin = 1.0;    // kinematic equality H_kin, eq. (Hkin)
   double rho_obs = 1.0;    // obstacle circles, eq. (Gobs)
