@@ -33,11 +33,15 @@ std::string pct(double v) {
   return buf;
 }
 
+// Row order: the paper's Table I order, then the other registered planners in registry order.
 int registry_rank(const std::string& planner) {
+  static const char* const kPaperOrder[] = {"control-tree", "mpc-best", "mpc-worst", "cmpc0", "cmpc"};
+  for (int i = 0; i < 5; ++i)
+    if (planner == kPaperOrder[i]) return i;
   const auto& reg = planner_registry();
   for (std::size_t i = 0; i < reg.size(); ++i)
-    if (reg[i].name == planner) return static_cast<int>(i);
-  return static_cast<int>(reg.size());
+    if (reg[i].name == planner) return 5 + static_cast<int>(i);
+  return 5 + static_cast<int>(reg.size());
 }
 
 std::string paper_name_of(const std::string& planner) {
@@ -168,6 +172,7 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
   struct Acc {
     TableRow row;
     int rank = 0;
+    std::int64_t first_index = 0;  // smallest case index: grid points keep their suite order
     std::vector<double> lvr, pla, sol;
   };
   std::map<std::string, Acc> groups;
@@ -184,7 +189,7 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
     if (layout == TableLayout::kComparison) {
       proto.variant = variant_of(e);
       key = std::to_string(1000 + rank) + "|" + e.planner + "|" + proto.variant;
-      proto.algorithm = proto.paper_name + " (`" + e.planner + "`)" + (proto.variant.empty() ? "" : " " + proto.variant);
+      proto.algorithm = proto.paper_name + " (`" + e.planner + "`" + (proto.variant.empty() ? "" : ", " + proto.variant) + ")";
     } else {
       bool found = false, found_dt = false;
       const double steps = param_number(e, "consensus_steps", 0.0, found);
@@ -206,7 +211,9 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
     if (inserted) {
       acc.row = proto;
       acc.rank = rank;
+      acc.first_index = e.case_index;
     }
+    acc.first_index = std::min(acc.first_index, e.case_index);
     if (e.status != "ok") {
       ++acc.row.failed;
       continue;
@@ -230,7 +237,14 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
   // Ablation rows of more than one planner name the planner too.
   std::set<std::string> planners;
   for (const auto& [k, acc] : groups) planners.insert(acc.row.planner);
-  for (auto& [k, acc] : groups) {
+  std::vector<Acc*> order;
+  for (auto& [k, acc] : groups) order.push_back(&acc);
+  if (layout == TableLayout::kComparison)
+    std::stable_sort(order.begin(), order.end(), [](const Acc* a, const Acc* b) {
+      return a->rank != b->rank ? a->rank < b->rank : a->first_index < b->first_index;
+    });
+  for (Acc* acc_ptr : order) {
+    Acc& acc = *acc_ptr;
     TableRow& r = acc.row;
     r.collision = wilson_interval(r.collisions, r.episodes);
     r.lat_vel_range = mean_interval(acc.lvr);

@@ -1,0 +1,124 @@
+// `occnav sweep SUITE [--jobs N] [--shard I/N] [--out DIR]`: runs a suite's cases in parallel into
+// an SQLite results database (DIR/<suite>.db, or DIR/<suite>.shard-I-of-N.db for a shard),
+// resuming where an earlier run stopped. A progress bar on a terminal, periodic lines otherwise.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "occnav/sweep/sweep.hpp"
+
+namespace occnav::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+std::string clock_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = static_cast<long>(s + 0.5);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+}  // namespace
+
+// Progress printer shared with `reproduce`: a bar with count, rate and ETA on a terminal
+// (stderr), a plain line every 10 s and at the end otherwise.
+std::function<void(const SweepProgress&)> make_progress_printer(const std::string& label) {
+  const bool tty = isatty(STDERR_FILENO);
+  auto last = std::make_shared<double>(-1e9);
+  return [tty, last, label](const SweepProgress& p) {
+    const bool final = p.done == p.todo;
+    const double every = tty ? 0.1 : 10.0;
+    if (!final && p.elapsed_s - *last < every) return;
+    *last = p.elapsed_s;
+    const double rate = p.elapsed_s > 0 ? p.done / p.elapsed_s : 0.0;
+    const double eta = rate > 0 ? (p.todo - p.done) / rate : -1.0;
+    char line[256];
+    if (tty) {
+      const int width = 30;
+      const int fill = p.todo ? static_cast<int>(width * p.done / p.todo) : width;
+      std::string bar = std::string(fill, '#') + std::string(width - fill, '.');
+      std::snprintf(line, sizeof line, "\r%s [%s] %zu/%zu  %.2f ep/s  ETA %s  failed %zu ", label.c_str(), bar.c_str(),
+                    p.done, p.todo, rate, clock_text(eta).c_str(), p.failed);
+      std::cerr << line << (final ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof line, "%s: %zu/%zu episodes done (%zu failed), %.2f ep/s, elapsed %s, ETA %s\n",
+                    label.c_str(), p.done, p.todo, p.failed, rate, clock_text(p.elapsed_s).c_str(),
+                    clock_text(eta).c_str());
+      std::cerr << line << std::flush;
+    }
+  };
+}
+
+namespace {
+
+struct SweepArgs {
+  std::string suite;
+  int jobs = 0;
+  std::string shard = "0/1";
+  std::string out;
+  bool retry_failed = false;
+  bool quiet = false;
+};
+
+int sweep(const SweepArgs& a) {
+  const Suite suite = load_suite_file(a.suite);
+  SweepOptions so;
+  so.jobs = a.jobs;
+  so.shard = Shard::parse(a.shard);
+  so.retry_failed = a.retry_failed;
+  so.stop = &g_stop;
+  if (!a.quiet) so.on_progress = make_progress_printer("sweep " + suite.name);
+  const auto cases = expand_suite(suite);
+  const std::string dir = a.out.empty() ? "sweeps/" + suite.name : a.out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create folder: " + ec.message());
+  const std::string db = dir + "/" + suite.name +
+                         (so.shard.count > 1 ? ".shard-" + std::to_string(so.shard.index) + "-of-" +
+                                                   std::to_string(so.shard.count)
+                                             : std::string()) +
+                         ".db";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const SweepSummary s = run_sweep(suite, cases, db, so);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  std::printf("suite %s: %zu cases, %zu in shard %s, %zu already done, %zu run (%zu failed) in %.1f s\nresults: %s\n",
+              suite.name.c_str(), s.cases, s.in_shard, so.shard.text().c_str(), s.skipped, s.ran, s.failed, s.elapsed_s,
+              db.c_str());
+  if (s.interrupted) {
+    std::fprintf(stderr, "occnav: sweep interrupted; run the same command again to resume\n");
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command make_sweep_command() {
+  return {"sweep", [](CLI::App& app) -> std::function<int()> {
+            auto a = std::make_shared<SweepArgs>();
+            CLI::App* sub = app.add_subcommand("sweep", "Run a suite's episodes in parallel into a results database");
+            sub->add_option("suite", a->suite, "Suite YAML file")->required();
+            sub->add_option("--jobs,-j", a->jobs, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+            sub->add_option("--shard", a->shard, "Run shard I of N (I counts from 0), e.g. 3/8");
+            sub->add_option("--out", a->out, "Output folder (default sweeps/<suite name>)");
+            sub->add_flag("--retry-failed", a->retry_failed, "Run again the cases stored as failed");
+            sub->add_flag("--quiet,-q", a->quiet, "No progress output");
+            return [a] { return sweep(*a); };
+          }};
+}
+
+}  // namespace occnav::cli

@@ -1,0 +1,42 @@
+// `occnav table DB --layout comparison|ablation [--format md|csv|tex|json]`: the paper's Table I
+// or II from a results database, to stdout or --out FILE (written atomically).
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "occnav/episode/result_io.hpp"
+#include "occnav/sweep/table.hpp"
+
+namespace occnav::cli {
+
+namespace {
+
+struct TableArgs {
+  std::string db, layout = "comparison", format = "md", family, scenario, out;
+};
+
+}  // namespace
+
+Command make_table_command() {
+  return {"table", [](CLI::App& app) -> std::function<int()> {
+            auto a = std::make_shared<TableArgs>();
+            CLI::App* sub = app.add_subcommand("table", "Print the paper's tables from a results database");
+            sub->add_option("db", a->db, "Results database")->required();
+            sub->add_option("--layout", a->layout, "comparison (Table I) or ablation (Table II)");
+            sub->add_option("--format", a->format, "md, csv, tex or json");
+            sub->add_option("--family", a->family, "Only this scenario family (e.g. corridor, or a scenario name)");
+            sub->add_option("--scenario", a->scenario, "Only this scenario");
+            sub->add_option("--out", a->out, "Write to this file instead of stdout");
+            return [a] {
+              const TableLayout layout = parse_table_layout(a->layout);
+              const TableFormat format = parse_table_format(a->format);
+              const ResultsDb db = ResultsDb::open_existing(a->db);
+              const std::string text = format_table(build_table(db.episodes(), layout, {a->family, a->scenario}), format);
+              if (a->out.empty()) std::cout << text;
+              else write_file_atomic(a->out, text);
+              return 0;
+            };
+          }};
+}
+
+}  // namespace occnav::cli
