@@ -11,8 +11,8 @@ sensor: {range: 12.0, fov_deg: 120}
 obstacles:
   # Occluder, left of the route (box spans x 7.25 .. 8.75, y 1.1 .. 2.6).
   - {name: Obs1, center: [8.0, 1.85]}
-  # Hidden mover 0.4 m behind it; crosses to y = -1.65 and stops there.
+  # Hidden mover 0.4 m behind it; crosses to y = -2.15 and stops there.
   - name: Obs2
     center: [9.9, 1.85]
-    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.5}
+    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 4.0}
 sim: {physics_rate: 100, control_rate: 10, time_limit: 20, stop_on_collision: false}

@@ -15,10 +15,10 @@
 # between the rows, and side alleys of 1.6 m or more open between the blocks of a row.
 # Two hidden movers, Obs4 and Obs8, stand in the inner rows right behind a static block (Obs3 and
 # Obs7) that hides them from the start pose and from the lane until the robot is about 2–3 m
-# before them; once triggered they cross the lane (travel 3.5 m: from one row to the free alley
+# before them; once triggered they cross the lane (travel 4 m: from one row to the free alley
 # on the other side) at 0.8 and 0.7 m/s. Checked by hand (and by tests/unit/scenario): a planner
-# blind to them (`tracker`, at 1.8 m/s on y = 0) is hit by each; a planner that stops or waits
-# for them to cross can pass. Vehicle limits, sensor and timing values not given in the paper
+# blind to them (`tracker`, at 1.8 m/s on y = 0) is hit by each; once a mover has crossed, the
+# lane is free again, so a planner that brakes and waits for it can pass. Vehicle limits, sensor and timing values not given in the paper
 # are chosen and marked "chosen" below.
 #
 # Units: metres, seconds, m/s, m/s^2, Hz; angles in degrees in this file (keys ending in _deg),
@@ -84,20 +84,21 @@ obstacles:
   # Obs3: the occluder of Fig. 3; hides Obs4 from the start pose and from the lane until x ≈ 15.
   - {name: Obs3, center: [16.0, 1.85]}
   # Obs4: hidden mover behind Obs3 (0.4 m gap between them). Triggered when the robot's centre
-  # is at x ≈ 15.5 (2 m from the box corner region), it crosses the lane to the right (-y) at
-  # 0.8 m/s into the empty alley between Obs2 and Obs5, ending at y = -1.65.
+  # is at x ≈ 15.5 (its box is then 2 m away), it crosses the lane to the right (-y) at
+  # 0.8 m/s into the empty alley between Obs2 and Obs5, ending at y = -2.15 (0.3 m
+  # further out than the inner row: once it has crossed, 2.5 m of lane are free beside it).
   - name: Obs4
     center: [17.9, 1.85]
-    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.5}
+    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 4.0}
   - {name: Obs5, center: [20.0, -1.85]}
   - {name: Obs6, center: [21.8, 1.85]}
   # Obs7: occluder of the second mover.
   - {name: Obs7, center: [24.0, -1.85]}
   # Obs8: hidden mover behind Obs7 (0.4 m gap). Triggered at x ≈ 23.5, it crosses the lane to
-  # the left (+y) at 0.7 m/s into the alley between Obs6 and Obs9, ending at y = +1.65.
+  # the left (+y) at 0.7 m/s into the alley between Obs6 and Obs9, ending at y = +2.15.
   - name: Obs8
     center: [25.9, -1.85]
-    motion: {trigger_distance: 2.0, velocity: 0.7, travel: 3.5}
+    motion: {trigger_distance: 2.0, velocity: 0.7, travel: 4.0}
   - {name: Obs9, center: [28.5, 1.85]}
   - {name: Obs10, center: [30.0, -1.85]}
   # Outer rows, y = ±5.0 (box spans |y| 4.25 .. 5.75): 1.65 m passages to the inner rows.

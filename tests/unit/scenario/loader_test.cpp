@@ -118,7 +118,7 @@ TEST(Loader, PaperScenarioHasTheValuesWrittenInIt) {
   EXPECT_EQ(s.obstacles[3].name, "Obs4");
   EXPECT_EQ(s.obstacles[3].motion->velocity, -0.8);
   EXPECT_EQ(s.obstacles[3].motion->trigger_distance, 2.0);
-  EXPECT_EQ(s.obstacles[3].motion->travel, 3.5);
+  EXPECT_EQ(s.obstacles[3].motion->travel, 4.0);
   // The obstacle remembers where its entry is: "  - name: Obs4" is a block map whose first key
   // starts at column 5.
   EXPECT_EQ(s.obstacles[3].where.file, kPaper);
