@@ -58,6 +58,17 @@ void BM_Rasterize1024(benchmark::State& state) {
 }
 BENCHMARK(BM_Rasterize1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Clear, resolve and read back only: the fixed cost of a 1024×1024 frame.
+void BM_RasterizeEmpty1024(benchmark::State& state) {
+  const Inputs in;
+  auto r = make_renderer();
+  RenderOptions o;
+  if (!warm_up(state, *r, in, o)) return;
+  const DrawList list(1024, 1024, palette::kBackground);
+  for (auto _ : state) benchmark::DoNotOptimize(r->rasterize(list));
+}
+BENCHMARK(BM_RasterizeEmpty1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_Png1024(benchmark::State& state) {
   const Inputs in;
   auto r = make_renderer();

@@ -48,7 +48,8 @@ std::string velocity_plot_script(const std::string& terminal, const std::string&
   s << "set grid xtics ytics lc rgb '#dddddd' lw 1 dt 1\n";
   s << "set border lw 1.2\n";
   s << "set xrange [0:" << t_max << "]\n";
-  s << "set key top right opaque box lc rgb '#bbbbbb' samplen 2.5 spacing 1.1\n";
+  s << "set key top right reverse Left opaque box lc rgb '#bbbbbb' samplen 2.5 spacing 1.1\n";
+  s << "set offsets 0, 0, graph 0.08, graph 0.08\n";
   s << "set lmargin 10\nset rmargin 3\n";
   // Event markers: a dashed vertical line each; the first one labelled.
   int n = 0;
@@ -58,7 +59,7 @@ std::string velocity_plot_script(const std::string& terminal, const std::string&
   }
   if (!events.empty())
     s << "set label 1 " << gp_quote(o.event_label) << " at " << events.front() << ", graph 0.08 offset 0.6,0 left"
-      << " font ',10' tc rgb '#555555' noenhanced\n";
+      << " tc rgb '#555555' noenhanced\n";
   const auto plot = [&](int column) {
     s << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {

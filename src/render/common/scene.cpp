@@ -334,7 +334,7 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
     for (std::size_t b = 0; b < plan.branches.size(); ++b) {
       const std::string& label = plan.branches[b].label;
       entries.push_back({Swatch::kLine, palette::branch_color(static_cast<int>(b)), {},
-                         label.empty() ? "trajectory " + std::to_string(b) : "trajectory: " + label, 1.3});
+                         label.empty() ? "trajectory " + std::to_string(b) : "trajectory (" + label + ")", 1.3});
     }
     if (plan.consensus_steps > 0 && !plan.branches.empty())
       entries.push_back({Swatch::kLine, palette::kConsensus, {}, "consensus segment", 1.9});
@@ -345,9 +345,12 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
     std::snprintf(vbuf, sizeof vbuf, "velocity (%.3g s)", o.velocity_arrow_s);
     entries.push_back({Swatch::kArrow, palette::kDriven, {}, vbuf});
 
-    const double row = 1.45 * st.font, sw = 2.2 * st.font, gap = 0.5 * st.font;
+    // A little smaller than the other text, so it hides less.
+    const double font = std::max(9.0, 0.85 * st.font);
+    const double asc_l = DrawList::text_ascent(font), desc_l = DrawList::text_descent(font);
+    const double row = 1.45 * font, sw = 2.2 * font, gap = 0.5 * font;
     double text_w = 0.0;
-    for (const auto& e : entries) text_w = std::max(text_w, DrawList::text_width(e.label, st.font));
+    for (const auto& e : entries) text_w = std::max(text_w, DrawList::text_width(e.label, font));
     const double box_w = pad + sw + gap + text_w + pad, box_h = pad + row * entries.size() + pad * 0.6;
     // The right-hand corner that hides less of the scene (the left ones hold the time and scale).
     std::vector<Vec2> content;
@@ -375,8 +378,8 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const double y = tl.y + pad + row * i;
       draw_swatch(dl, entries[i], {tl.x + pad, y + 0.15 * row}, sw, 0.7 * row, st);
-      const double baseline = y + 0.5 * row + 0.5 * (asc - desc);
-      dl.text(entries[i].label, {std::round(tl.x + pad + sw + gap), std::round(baseline)}, st.font, kText);
+      const double baseline = y + 0.5 * row + 0.5 * (asc_l - desc_l);
+      dl.text(entries[i].label, {std::round(tl.x + pad + sw + gap), std::round(baseline)}, font, kText);
     }
   }
   return dl;

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "demo_scene.hpp"
+#include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/renderer.hpp"
 #include "occnav/render/snapshot.hpp"
@@ -112,6 +113,25 @@ TEST(Render, SameImageTwice) {
   TinyScene t;
   (void)renderer->render(t.scene(), t.options);
   const Image b = make_renderer()->render({s, st, path}, o);
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// `occnav render` draws from steps.json: the steps read back must give the same image as the
+// steps recorded live.
+TEST(Render, ReRenderFromStepsJsonMatchesLive) {
+  REQUIRE_RENDERER(renderer);
+  const Scenario s = test::demo_scenario();
+  EpisodeRecord live;
+  live.steps.push_back(test::demo_step(s));
+  live.steps.front().t = 8.0 + 1.0 / 3.0;  // a time that is not exact in binary
+  EpisodeRecord replay;
+  replay.steps = steps_from_json(nlohmann::json::parse(steps_to_json(live).dump()));
+  RenderOptions o;
+  o.width = 200;
+  o.height = 150;
+  const auto path = test::demo_driven_path();
+  const Image a = renderer->render({s, live.steps.front(), path}, o);
+  const Image b = renderer->render({s, replay.steps.front(), path}, o);
   EXPECT_EQ(a.rgba, b.rgba);
 }
 
