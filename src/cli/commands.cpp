@@ -7,9 +7,11 @@ Command make_run_command();
 Command make_validate_command();
 Command make_planners_command();
 Command make_compare_command();
+Command make_render_command();
 
 std::vector<Command> all_commands() {
-  return {make_run_command(), make_validate_command(), make_planners_command(), make_compare_command()};
+  return {make_run_command(), make_validate_command(), make_planners_command(), make_compare_command(),
+          make_render_command()};
 }
 
 }  // namespace occnav::cli
