@@ -147,7 +147,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   std::string stop_reason;  // empty while running
   try {
     while (true) {
-      const double t = static_cast<double>(st.physics_step) * dt;
+      const double t = static_cast<double>(st.physics_step) / sim.physics_rate;  // exact for round rates
       const bool on_control_step = st.physics_step % substeps == 0;
 
       // Stop conditions, checked on the state reached by the last physics step.
@@ -224,7 +224,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       vehicle.step(dt);
       world.step(dt, vehicle.state().pose, vehicle.state().velocity);
       ++st.physics_step;
-      const double t1 = static_cast<double>(st.physics_step) * dt;
+      const double t1 = static_cast<double>(st.physics_step) / sim.physics_rate;
 
       for (int i = 0; i < n_obstacles; ++i) {
         if (!st.triggered[i] && world.obstacle_triggered(i)) {

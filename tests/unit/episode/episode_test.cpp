@@ -126,7 +126,9 @@ TEST(Episode, EventsForAHiddenMover) {
     t_prev = e.t;
     started = started || (e.kind == EventKind::kMoverStarted && e.obstacle == 1);
     closest = closest || e.kind == EventKind::kClosestApproach;
-    if (e.kind == EventKind::kFirstSeen) EXPECT_NE(e.obstacle, 0);  // the occluder is visible from the start
+    if (e.kind == EventKind::kFirstSeen) {
+      EXPECT_NE(e.obstacle, 0);  // the occluder is visible from the start
+    }
   }
   EXPECT_TRUE(started);
   EXPECT_TRUE(closest);
@@ -183,7 +185,9 @@ TEST(Episode, SameCaseTwiceGivesIdenticalTraces) {
   // Timing-free metrics agree too.
   const auto ma = a.metrics.numeric(), mb = b.metrics.numeric();
   for (std::size_t i = 0; i < ma.size(); ++i)
-    if (ma[i].first.find("_ms_") == std::string::npos) EXPECT_EQ(ma[i].second, mb[i].second) << ma[i].first;
+    if (ma[i].first.find("_ms_") == std::string::npos) {
+      EXPECT_EQ(ma[i].second, mb[i].second) << ma[i].first;
+    }
 }
 
 TEST(Episode, RecordsOneStepPerPlanAndTheyRoundTripThroughJson) {

@@ -1,0 +1,79 @@
+// `occnav run SCENARIO --planner NAME [--set planner.KEY=VALUE]... [--seed N] [--out DIR] [--force]`
+// Runs one episode and writes result.json, trace.csv and steps.json into DIR. Every input is
+// checked before anything is written; a collision is a result (exit 0).
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "occnav/episode/result_io.hpp"
+#include "occnav/planning/registry.hpp"
+#include "occnav/scenario/loader.hpp"
+
+namespace occnav::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string planner;
+  std::vector<std::string> sets;
+  std::optional<std::uint64_t> seed;
+  std::string out;
+  bool force = false;
+  double wall_clock_limit = 0.0;
+};
+
+int run(const RunOptions& o) {
+  // Validate everything first: overrides, scenario, planner and parameters, output folder.
+  EpisodeOptions eo;
+  eo.planner = o.planner;
+  eo.overrides = parse_set_options(o.sets);
+  eo.seed = o.seed;
+  eo.record_steps = true;
+  eo.wall_clock_limit_s = o.wall_clock_limit;
+  const Scenario scenario = load_scenario_file(o.scenario);
+  resolve_params(eo.planner, scenario, eo.overrides);
+  std::string name = scenario.name;
+  if (name.empty()) name = std::filesystem::path(o.scenario).stem().string();
+  const std::uint64_t seed = eo.seed.value_or(scenario.seed);
+  const std::string out = o.out.empty() ? "out/" + name + "-" + eo.planner + "-" + std::to_string(seed) : o.out;
+  check_output_dir(out, o.force);
+
+  // Run, then write the three files (each atomically).
+  const EpisodeResult result = run_episode(scenario, eo);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw InputError("cannot create output folder '" + out + "': " + ec.message());
+  const std::filesystem::path dir(out);
+  write_file_atomic((dir / "result.json").string(), result_to_json(result, scenario).dump(2) + "\n");
+  write_file_atomic((dir / "trace.csv").string(), trace_to_csv(result.record));
+  write_file_atomic((dir / "steps.json").string(), steps_to_json(result.record).dump() + "\n");
+  std::cout << summary_line(result) << " -> " << out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command make_run_command() {
+  return {"run", [](CLI::App& app) -> std::function<int()> {
+            auto o = std::make_shared<RunOptions>();
+            CLI::App* sub = app.add_subcommand("run", "Run one episode; write result.json, trace.csv, steps.json");
+            sub->add_option("scenario", o->scenario, "Scenario YAML file")->required();
+            sub->add_option("--planner,-p", o->planner, "Registered planner name (see `occnav planners`)")->required();
+            sub->add_option("--set", o->sets, "Planner parameter override planner.KEY=VALUE (repeatable)")
+                ->allow_extra_args(false);
+            sub->add_option("--seed", o->seed, "Episode seed (replaces the scenario's)");
+            sub->add_option("--out,-o", o->out, "Output folder (default out/<scenario>-<planner>-<seed>)");
+            sub->add_flag("--force", o->force, "Write into an existing non-empty output folder");
+            sub->add_option("--wall-clock-limit", o->wall_clock_limit,
+                            "Stop the episode with an error status after this many seconds (0: none)")
+                ->check(CLI::NonNegativeNumber);
+            return [o] { return run(*o); };
+          }};
+}
+
+}  // namespace occnav::cli
