@@ -3,7 +3,7 @@
 set -euo pipefail
 OCCNAV_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OCCNAV_BUILD="${OCCNAV_BUILD:-$OCCNAV_ROOT/build}"
-OCCNAV_JOBS="${OCCNAV_JOBS:-2}"
+OCCNAV_JOBS="${OCCNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
 # Debian packages: build tools, libraries (DESIGN.md §6), and the optional renderer, plotter, oracle.
 OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
@@ -28,10 +28,24 @@ occnav_install_packages() {
 }
 
 occnav_build() {
-  local extra=("$@")
+  local extra=("$@") log
+  log="$(mktemp)"
+  # Configure once (Release); later runs only rebuild what changed.
   if [ ! -f "$OCCNAV_BUILD/CMakeCache.txt" ]; then
-    cmake -S "$OCCNAV_ROOT" -B "$OCCNAV_BUILD" -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >/dev/null
+    echo "occnav: configuring a Release build in $OCCNAV_BUILD" >&2
+    if ! cmake -S "$OCCNAV_ROOT" -B "$OCCNAV_BUILD" -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >"$log" 2>&1; then
+      cat "$log" >&2
+      rm -f "$log"
+      echo "occnav: cmake configure failed" >&2
+      exit 1
+    fi
   fi
-  cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" 2>&1 | grep -E "error|warning: unused|Error" || true
-  cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" >/dev/null
+  echo "occnav: building in $OCCNAV_BUILD ($OCCNAV_JOBS jobs)" >&2
+  if ! cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" >"$log" 2>&1; then
+    grep -E -A6 "error|Error" "$log" | head -100 >&2 || true
+    mv "$log" "$OCCNAV_BUILD/build.log"
+    echo "occnav: build failed (full log: $OCCNAV_BUILD/build.log)" >&2
+    exit 1
+  fi
+  mv "$log" "$OCCNAV_BUILD/build.log"
 }

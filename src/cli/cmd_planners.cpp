@@ -1,5 +1,6 @@
 // `occnav planners [--json]`: every registered planner with its paper name, description and
 // parameters (default, unit, range, doc).
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -23,9 +24,24 @@ const char* kind_name(ParamKind k) {
   return "?";
 }
 
+// A number as a person writes it: whole numbers without exponent, ±1e300 bounds as ±inf.
+std::string number_text(double x) {
+  if (x <= -1e299) return "-inf";
+  if (x >= 1e299) return "inf";
+  if (std::floor(x) == x && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+  return to_text(ParamValue(x));
+}
+
 std::string default_text(const ParamDecl& d) {
-  if (d.kind == ParamKind::kBool)
-    if (const double* x = std::get_if<double>(&d.default_value)) return *x != 0.0 ? "true" : "false";
+  if (const double* x = std::get_if<double>(&d.default_value)) {
+    if (d.kind == ParamKind::kBool) return *x != 0.0 ? "true" : "false";
+    return number_text(*x);
+  }
+  if (const auto* l = std::get_if<std::vector<double>>(&d.default_value)) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < l->size(); ++i) s += (i ? ", " : "") + number_text((*l)[i]);
+    return s + "]";
+  }
   return to_text(d.default_value);
 }
 
@@ -36,7 +52,7 @@ std::string range_text(const ParamDecl& d) {
     return s + "}";
   }
   if (d.kind == ParamKind::kBool) return "{true, false}";
-  return "[" + to_text(ParamValue(d.min)) + ", " + to_text(ParamValue(d.max)) + "]";
+  return "[" + number_text(d.min) + ", " + number_text(d.max) + "]";
 }
 
 int list_planners(bool as_json) {
