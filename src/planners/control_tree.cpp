@@ -120,13 +120,16 @@ std::vector<ParamDecl> control_tree_params() {
       {"stop_abs_dual", K::kNumber, 1e-3, "", 0.0, big, {}, "dual stop: mu ||z - z_prev|| < this * sqrt(m) + stop_rel * max|lambda| (original: 1e-3)"},
       {"stop_rel", K::kNumber, 1e-3, "", 0.0, big, {}, "relative part of both stopping tests (original: 1e-3)"},
       {"stop_stall", K::kNumber, 1e-2, "", 0.0, big, {}, "stall exit when ||z - z_prev||_inf < this (original: 1e-2)"},
-      {"feasibility_tol", K::kNumber, 0.02, "m", 1e-9, big, {}, "largest constraint violation a usable plan may keep"},
+      {"feasibility_tol", K::kNumber, 0.02, "m", 1e-9, big, {}, "largest constraint violation a converged plan may keep (and a usable one, under failure_rule = feasibility)"},
+      {"failure_rule", K::kChoice, std::string("original"), "", 0, 0, {"original", "feasibility"},
+       "when to brake instead: 'original' = non-finite solution or u(0) outside the speed bounds (as ControlTrees/icra2021); 'feasibility' = also when not converged with a violation above feasibility_tol (as cmpc)"},
       // Inner damped Gauss-Newton (original: LM damping from 1, max step 0.2, tolerance 1e-2).
       {"newton_steps", K::kInteger, 20.0, "", 1, 1000, {}, "Newton steps per augmented-Lagrangian round"},
       {"newton_tol", K::kNumber, 1e-2, "", 0.0, big, {}, "Newton stops when ||grad L|| or ||step||_inf falls below this (original: 1e-2)"},
       {"max_step", K::kNumber, 0.2, "", 1e-6, big, {}, "cap on a Newton step ||dx||_inf (original: 0.2)"},
       {"lm_init", K::kNumber, 1.0, "", 0.0, big, {}, "initial Levenberg-Marquardt damping (original: 1)"},
-      {"al_rounds", K::kInteger, 10.0, "", 1, 1000, {}, "augmented-Lagrangian multiplier updates per branch per ADMM iteration"},
+      {"al_rounds", K::kInteger, 10.0, "", 1, 1000, {},
+       "cap on augmented-Lagrangian multiplier updates per branch per ADMM iteration, they stop at al_tol (solver preset: 10)"},
       {"al_tol", K::kNumber, 1e-2, "", 0.0, big, {}, "constraint violation ending the augmented-Lagrangian rounds (original: 1e-2)"},
       {"warm_start_shift", K::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
        "steps the previous solution is shifted; -1: round(control period / dt)"},
@@ -169,6 +172,7 @@ ControlTreePlanner::ControlTreePlanner(ParamSet params) : Planner(std::move(para
   safety_margin_ = p.number("safety_margin");
   obstacle_range_ = p.number("obstacle_range");
   warm_start_shift_ = p.integer("warm_start_shift");
+  failure_feasibility_ = p.choice("failure_rule") == "feasibility";
 
   // The original's schedule, with the declared values.
   solver::SolverOptions o = solver::SolverOptions::control_tree();
@@ -382,7 +386,8 @@ void ControlTreePlanner::do_plan(const Observation& obs, Plan& out) {
   const double tol = o.feasibility_tol;
   const bool in_bounds = std::isfinite(u0(0)) && std::isfinite(u0(1)) && u0(0) >= problem_.limits.v_min - tol &&
                          u0(0) <= problem_.limits.v_max + tol;
-  const bool usable = rep->finite && (rep->converged || rep->max_violation <= tol) && in_bounds;
+  const bool feasible = rep->converged || rep->max_violation <= tol;
+  const bool usable = rep->finite && in_bounds && (!failure_feasibility_ || feasible);
   if (!usable) {
     if (!rep->finite) solver_.reset();
     fallback_.apply(obs, out);

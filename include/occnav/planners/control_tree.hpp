@@ -34,11 +34,14 @@
 //      Gauss-Newton (LM damping from 1, max step 0.2, tolerance 1e-2) — with the branch
 //      probabilities as consensus weights (z = Σ b_i x_i on the trunk) and trunk = n_consensus;
 //      warm start by shifting the previous solution round(control period / dt) steps.
-//   6. Executed control: the trunk's first input, Σ_b P(b)·u_b(0). On failure (non-finite,
-//      unusable: not converged with a constraint violated beyond feasibility_tol, or u(0) out of
-//      the speed bounds) the car brakes at its maximum deceleration (as the original does),
-//      keeping the last good plan's curvature (the shared fallback of cmpc), status kFallback,
-//      counted (fallback_count()).
+//   6. Executed control: the trunk's first input, Σ_b P(b)·u_b(0). On failure the car brakes at
+//      its maximum deceleration (as the original does). Failure under failure_rule = original
+//      (default, as ControlTrees/icra2021): a non-finite solution or u(0) outside the speed bounds
+//      by more than feasibility_tol; a solution that merely violates a constraint is executed,
+//      and the status says kMaxIterations. Under failure_rule = feasibility (cmpc's rule) also
+//      when not converged with a violation above feasibility_tol. The fallback keeps the last
+//      good plan's curvature (the shared fallback of cmpc); status kFallback, counted
+//      (fallback_count()).
 //
 // Placement rule (where a hidden obstacle would matter most): the hidden block that comes
 // closest to the robot's route while still hidden and physically possible. A candidate centre is
@@ -139,6 +142,7 @@ class ControlTreePlanner final : public Planner {
   double safety_margin_ = 0.1;
   double obstacle_range_ = 15.0;
   int warm_start_shift_ = -1;
+  bool failure_feasibility_ = false;  // failure_rule == "feasibility"
 
   solver::ConsensusSolver solver_;
   GuidancePlanner guidance_;
