@@ -52,6 +52,7 @@ struct RenderOptions {
   bool time_label = true;
   bool reference_path = true;        // the scenario's reference path, thin light grey
   bool grid = true;                  // faint 1 m grid
+  bool obstacle_labels = true;       // the scenario's obstacle names on the boxes, where they fit
 };
 
 // One moment to draw.

@@ -217,6 +217,21 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
       dl.polyline(q, std::max(1.0, 0.6 * st.line), ob.visible ? kVisibleEdge : kHiddenEdge, true);
     }
 
+  // Obstacle names (the scenario's, e.g. "Obs3" as in the paper's Fig. 3), centred on each box.
+  if (o.obstacle_labels) {
+    const double size = std::max(9.0, 0.75 * st.font);
+    for (std::size_t i = 0; i < step.obstacles.size() && i < scene.scenario.obstacles.size(); ++i) {
+      const std::string& name = scene.scenario.obstacles[i].name;
+      const RecordedObstacle& ob = step.obstacles[i];
+      const double w = DrawList::text_width(name, size);
+      if (name.empty() || w > 0.95 * std::min(ob.box.size.x, ob.box.size.y) * v.scale) continue;  // would not fit
+      const Vec2 c = v.px(ob.box.c);
+      const double baseline = c.y + 0.5 * (DrawList::text_ascent(size) - DrawList::text_descent(size));
+      dl.text(name, {std::round(c.x - 0.5 * w), std::round(baseline)}, size,
+              ob.visible ? Rgba{245, 245, 245, 255} : Rgba{105, 105, 105, 255});
+    }
+  }
+
   // Goal: tolerance circle and a cross.
   {
     const Vec2 g = v.px(robot.goal);
