@@ -50,7 +50,7 @@ std::string velocity_plot_script(const std::string& terminal, const std::string&
   s << "set xrange [0:" << t_max << "]\n";
   s << "set key top right reverse Left opaque box lc rgb '#bbbbbb' samplen 2.5 spacing 1.1\n";
   s << "set offsets 0, 0, graph 0.08, graph 0.08\n";
-  s << "set lmargin 10\nset rmargin 3\n";
+  s << "set lmargin 12\nset rmargin 3\n";
   // Event markers: a dashed vertical line each; the first one labelled.
   int n = 0;
   for (double t : events) {
