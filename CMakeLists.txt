@@ -118,6 +118,12 @@ if(OCCNAV_WITH_IPOPT AND PkgConfig_FOUND)
   endif()
 endif()
 message(STATUS "occnav: Ipopt oracle ${OCCNAV_HAVE_IPOPT}")
+if(OCCNAV_HAVE_IPOPT)
+  add_library(occnav_oracle STATIC ${CMAKE_SOURCE_DIR}/src/oracle/ipopt_oracle.cpp)
+  target_include_directories(occnav_oracle PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(occnav_oracle PUBLIC occnav_planning PRIVATE PkgConfig::IPOPT occnav_warnings)
+  target_compile_definitions(occnav_oracle PUBLIC OCCNAV_HAVE_IPOPT=1)
+endif()
 
 # ---- the executable ----
 file(GLOB OCCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

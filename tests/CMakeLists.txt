@@ -43,3 +43,6 @@ file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/*.cmak
 foreach(f ${extra_cmake})
   include(${f})
 endforeach()
+if(TARGET occnav_oracle)
+  occnav_unit_tests(oracle occnav_oracle)
+endif()
