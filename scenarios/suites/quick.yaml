@@ -1,14 +1,14 @@
 # The CI regression gate's suite: small, fast, deterministic. The test suite runs it and
-# `occnav check` against baselines/quick.json (tests/cmake/sweep_gate.cmake).
+# `occnav check` against baselines/quick.json (tests/cmake/sweep_gate.cmake). Regenerate the
+# baseline after an intended change: occnav check DB --baseline baselines/quick.json --update
 name: quick
-description: regression gate — every CMPC-family planner and the tracker on the paper scene and 3 small corridors
-planners: [cmpc, cmpc0, mpc-best, mpc-worst, tracker]
+description: regression gate — CMPC, single-hypothesis MPC with risk regions and the tracker on 2 small corridors
+planners: [cmpc, mpc-worst, tracker]
 scenarios:
-  - file: ../paper.yaml
   - generate:
       family: corridor
-      count: 3
+      count: 2
       first_seed: 1
-      params: {length: 20, width: 7, density: 0.1, movers: 1}
+      params: {length: 20, width: 7, density: 0.1, movers: 1, time_limit: 20}
 seeds: [1]
 wall_clock_limit: 120

@@ -55,8 +55,11 @@ std::string reduction_sentence(const Table* t, const std::string& base_planner, 
            " has no finished episodes (not registered or all failed).";
   const Interval& a = metric_of(*base, metric);
   const Interval& b = metric_of(*cmpc, metric);
-  if (a.n == 0 || b.n == 0 || a.estimate == 0.0)
+  if (a.n == 0 || b.n == 0)
     return claim + " **Cannot be evaluated on " + scope + "**: no values of " + metric + ".";
+  if (a.estimate == 0.0)
+    return claim + " **Cannot be evaluated on " + scope + "**: `" + base_planner + "` has a mean " + metric +
+           " of 0 (and `cmpc` " + f2(b.estimate) + "), so there is no relative reduction to compare.";
   const double pct = 100.0 * (a.estimate - b.estimate) / a.estimate;
   std::string s = claim + " On " + scope + " we measure " + metric + " " + f2(a.estimate) + " for `" + base_planner +
                   "` and " + f2(b.estimate) + " for `cmpc`: ";
@@ -153,12 +156,25 @@ PaperClaims evaluate_claims(const Table* t1, const Table* t2, const std::string&
                     "and 5 s). On " + scope + " we measure " + (values.empty() ? "nothing" : values) + ". ";
     if (!best_v) s += "**Cannot be evaluated.**";
     else {
-      const bool v2 = std::abs(best_v->t_c - 2.0) < 1e-9, a2 = std::abs(best_a->t_c - 2.0) < 1e-9;
+      // T_c = 2 s counts as best when its mean equals the lowest (ties are said so below).
+      const TableRow* two = nullptr;
+      int ties_v = 0, ties_a = 0;
+      for (const auto& r : t2->rows) {
+        if (r.episodes == 0) continue;
+        if (std::abs(r.t_c - 2.0) < 1e-9) two = &r;
+        ties_v += r.lat_vel_range.estimate == best_v->lat_vel_range.estimate;
+        ties_a += r.peak_lat_acc.estimate == best_a->peak_lat_acc.estimate;
+      }
+      const bool v2 = two && two->lat_vel_range.estimate == best_v->lat_vel_range.estimate;
+      const bool a2 = two && two->peak_lat_acc.estimate == best_a->peak_lat_acc.estimate;
+      if (ties_v > 1 || ties_a > 1) s += "Several lengths tie for the lowest value. ";
       char buf[160];
       std::snprintf(buf, sizeof buf, "Lowest variance at T_c = %g s, lowest peak acceleration at T_c = %g s: ", best_v->t_c,
                     best_a->t_c);
       s += buf;
-      s += v2 && a2 ? "**supported**." : v2 || a2 ? "**partly supported**." : "**not supported**.";
+      const bool tie = ties_v > 1 || ties_a > 1;
+      if (v2 && a2) s += tie ? "**not clearly supported** (T_c = 2 s ties with another length)." : "**supported**.";
+      else s += v2 || a2 ? "**partly supported**." : "**not supported**.";
     }
     c.sentences.push_back(s);
   }
