@@ -7,19 +7,21 @@
 # in Fig. 3); reference speed 1.8 m/s. The snapshots show the robot entering the obstacle-dense
 # area at t = 8 s and approaching Obs3 at t = 10 s.
 #
-# CHOSEN HERE (the paper gives no coordinates): the route runs along +x from (0, 0) to (36, 0);
-# the dense stretch spans x = 11.75 .. 30.75 m, so at 1.8 m/s the robot enters it at about
-# t = 7–8 s and reaches Obs3 (x = 16 m) at about t = 9–10 s, as in Fig. 3. Two inner rows of blocks
-# flank the route (near edges at y = ±1.1 m: a 2.2 m wide lane that leaves 0.9 m on each side of
-# the 0.4 m wide car on the centre line), two outer rows at y = ±5 m leave 1.65 m passages
-# between the rows, and side alleys of 1.6 m or more open between the blocks of a row.
-# Two hidden movers, Obs4 and Obs8, stand in the inner rows right behind a static block (Obs3 and
-# Obs7) that hides them from the start pose and from the lane until the robot is about 2–3 m
-# before them; once triggered they cross the lane (travel 4 m: from one row to the free alley
-# on the other side) at 0.8 and 0.7 m/s. Checked by hand (and by tests/unit/scenario): a planner
-# blind to them (`tracker`, at 1.8 m/s on y = 0) is hit by each; once a mover has crossed, the
-# lane is free again, so a planner that brakes and waits for it can pass. Vehicle limits, sensor and timing values not given in the paper
-# are chosen and marked "chosen" below.
+# CHOSEN HERE (the paper gives no coordinates): the route runs along +x from (0, 0) to (36, 0)
+# through an obstacle field between x = 8 and x = 34 m, so at 1.8 m/s the robot enters it at about
+# t = 5 s and reaches Obs3 (x = 15.5 m) at about t = 9 s, as in Fig. 3. Two occluders stand close
+# to the route on alternate sides, Obs3 on the left (box 0.9 m from the route's centre line) and
+# Obs7 on the right, each hiding a mover parked 0.9 m behind it (Obs4, Obs8) from the start pose
+# and from the route until the robot is about 1 m before the occluder. Once triggered (2 m) the
+# movers cross the route (travel 3.3 m) at 0.8 and 0.7 m/s. The other blocks stand 3.75 m or
+# more from the route, with passages of at least 1.6 m between static blocks, and the side of the
+# route opposite each occluder is kept open for about 6 m: a planner that respects risk regions has to keep
+# about 3.8 m from an occluder's centre at 1.8 m/s (eqs. centers, risk_radius with
+# v_obs,max = 1 m/s), so it swings out there, which is the behaviour the paper reports for the
+# single-hypothesis MPC with risk regions. Checked by tests/unit/scenario/paper_scene_test.cpp: a
+# planner blind to the movers (`tracker`, at 1.0, 1.8 or 2.5 m/s on y = 0) is hit by each; a
+# planner that brakes or swerves can pass. Vehicle limits, sensor and timing values not given in
+# the paper are chosen and marked "chosen" below.
 #
 # Units: metres, seconds, m/s, m/s^2, Hz; angles in degrees in this file (keys ending in _deg),
 # radians inside occnav. Every key except those marked "required" may be omitted; the default
@@ -74,40 +76,34 @@ default_obstacle_size: [1.5, 1.5]
 #       trigger_distance: m, >= 0 (paper: 2; default 2)
 #       velocity: signed lateral speed, m/s, non-zero; negative moves right (paper: 0.6–1.0; default 0.8)
 #       travel: m, > 0 (chosen; default 4)
-# Names follow the paper's Obs1, Obs2, Obs3 ...: Obs1–Obs10 are the inner rows in order along
-# the route, Obs11–Obs16 the outer rows. All sizes are the paper's 1.5 m x 1.5 m.
+# Names follow the paper's Obs1, Obs2, Obs3 ...; Obs3/Obs4 and Obs7/Obs8 are the occluder/mover
+# pairs of Fig. 3. All sizes are the paper's 1.5 m x 1.5 m.
 obstacles:
-  # Inner left row, y = +1.85 (box spans y 1.1 .. 2.6).
-  - {name: Obs1, center: [12.5, 1.85]}
-  # Inner right row, y = -1.85 (box spans y -2.6 .. -1.1).
-  - {name: Obs2, center: [14.2, -1.85]}
-  # Obs3: the occluder of Fig. 3; hides Obs4 from the start pose and from the lane until x ≈ 15.
-  - {name: Obs3, center: [16.0, 1.85]}
-  # Obs4: hidden mover behind Obs3 (0.4 m gap between them). Triggered when the robot's centre
-  # is at x ≈ 15.5 (its box is then 2 m away), it crosses the lane to the right (-y) at
-  # 0.8 m/s into the empty alley between Obs2 and Obs5, ending at y = -2.15 (0.3 m
-  # further out than the inner row: once it has crossed, 2.5 m of lane are free beside it).
+  - {name: Obs1, center: [9.5, 4.5]}
+  - {name: Obs2, center: [12.0, -7.0]}
+  # Obs3: the occluder of Fig. 3 (box spans y 0.9 .. 2.4); hides Obs4 until the robot is at x ≈ 14.5.
+  - {name: Obs3, center: [15.5, 1.65]}
+  # Obs4: hidden mover 0.9 m behind Obs3. Triggered when the robot's centre is 2 m from its box
+  # (x ≈ 15.4 on the route), it crosses the route to the right (-y) at 0.8 m/s and stops at
+  # y = -1.65, in the open space right of the route.
   - name: Obs4
-    center: [17.9, 1.85]
-    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 4.0}
-  - {name: Obs5, center: [20.0, -1.85]}
-  - {name: Obs6, center: [21.8, 1.85]}
-  # Obs7: occluder of the second mover.
-  - {name: Obs7, center: [24.0, -1.85]}
-  # Obs8: hidden mover behind Obs7 (0.4 m gap). Triggered at x ≈ 23.5, it crosses the lane to
-  # the left (+y) at 0.7 m/s into the alley between Obs6 and Obs9, ending at y = +2.15.
+    center: [17.9, 1.65]
+    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.3}
+  - {name: Obs5, center: [13.5, 5.5]}
+  - {name: Obs6, center: [19.5, 6.5]}
+  # Obs7: occluder of the second mover, right of the route (box spans y -2.4 .. -0.9).
+  - {name: Obs7, center: [25.5, -1.65]}
+  # Obs8: hidden mover 0.9 m behind Obs7. Triggered at x ≈ 25.4, it crosses to the left (+y) at
+  # 0.7 m/s and stops at y = +1.65.
   - name: Obs8
-    center: [25.9, -1.85]
-    motion: {trigger_distance: 2.0, velocity: 0.7, travel: 4.0}
-  - {name: Obs9, center: [28.5, 1.85]}
-  - {name: Obs10, center: [30.0, -1.85]}
-  # Outer rows, y = ±5.0 (box spans |y| 4.25 .. 5.75): 1.65 m passages to the inner rows.
-  - {name: Obs11, center: [14.0, 5.0]}
-  - {name: Obs12, center: [17.0, -5.0]}
-  - {name: Obs13, center: [19.5, 5.0]}
-  - {name: Obs14, center: [22.5, -5.0]}
-  - {name: Obs15, center: [25.0, 5.0]}
-  - {name: Obs16, center: [28.0, -5.0]}
+    center: [27.9, -1.65]
+    motion: {trigger_distance: 2.0, velocity: 0.7, travel: 3.3}
+  - {name: Obs9, center: [22.5, -5.0]}
+  - {name: Obs10, center: [31.5, 6.0]}
+  - {name: Obs11, center: [34.0, -5.5]}
+  - {name: Obs12, center: [17.0, -8.0]}
+  - {name: Obs13, center: [24.0, 7.5]}
+  - {name: Obs14, center: [29.5, -5.0]}
 
 sim:
   physics_rate: 100    # vehicle integration and Box2D step, Hz, in (0, 10000] (chosen; default 100)

@@ -5,6 +5,16 @@
 
 namespace occnav::branch {
 
+Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach) {
+  const std::vector<Vec2>& path = guidance.path();
+  const double remaining = reach - result.path_length;
+  if (path.size() < 2 || remaining <= 0.0) return result.point;
+  const Vec2 last = path.back() - path[path.size() - 2];
+  const double len = norm(last);
+  if (len <= 1e-9) return result.point;
+  return path.back() + last * (remaining / len);
+}
+
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p) {
   const RobotSpec& robot = *obs.robot;
   p.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);

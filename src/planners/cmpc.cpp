@@ -50,9 +50,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
       {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
       // Penalties of eq. (ALM) (paper: all 1).
-      {"rho_obs", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of G_obs"},
-      {"rho_risk", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of G_risk"},
-      {"rho_kin", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of H_kin"},
+      {"rho_obs", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of G_obs (paper: 1; see README, solver scaling)"},
+      {"rho_risk", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of G_risk (paper: 1; see README, solver scaling)"},
+      {"rho_kin", K::kNumber, 1000.0, "", 1e-6, big, {}, "penalty of H_kin (paper: 1; see README, solver scaling)"},
       {"rho_cons", K::kNumber, 1.0, "", 1e-6, big, {}, "proximal penalty of the consensus constraint"},
       {"rho_input", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the input limits"},
       // Termination, eqs. (ALMdualtol)–(ADMMdualtol).
@@ -68,8 +68,8 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
       {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
-      {"risk_v_floor", K::kNumber, 0.5, "m/s", 0.01, 20.0, {}, "speed used in eq. (risk_radius) below it (at rest it would divide by ~0)"},
-      {"risk_r_max", K::kNumber, 4.0, "m", 0.1, 100.0, {}, "cap on a risk radius"},
+      {"risk_v_floor", K::kNumber, 1.0, "m/s", 0.01, 20.0, {}, "speed used in eq. (risk_radius) below it (at rest it would divide by ~0)"},
+      {"risk_r_max", K::kNumber, 3.0, "m", 0.1, 100.0, {}, "cap on a risk radius"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
       // Safety distances and scope.
       {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
@@ -152,6 +152,7 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
   const RobotSpec& robot = *obs.robot;
   const double inflate = robot.bounding_radius() + safety_margin_;
   branch::set_measured_state(obs, v_ref_param_, problem_);
+  const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
   select_occluded_regions(obs, risk_params_.regions, regions_);
@@ -163,7 +164,7 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
     b = solver::BranchSpec{};
-    b.guidance = Eigen::Vector2d(guide.point.x, guide.point.y);
+    b.guidance = Eigen::Vector2d(target.x, target.y);
     b.consensus_weight = 1.0;  // eq. (consensus update): the plain mean over N_z branches
     // Risk circles of this branch's v_obs,max (eqs. centers, risk_radius).
     branch_risk_[z].clear();
@@ -226,10 +227,9 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
     return;
   }
   fill_plan(obs, *rep, out);
-
   const bool usable = rep->finite && (rep->converged || rep->max_violation <= o.feasibility_tol);
   if (!usable) {
-    if (!rep->finite) solver_.reset();
+    solver_.reset();  // never warm-start from a failed iterate (an infeasible step can leave it far off)
     fallback_.apply(obs, out);
     return;
   }

@@ -109,8 +109,8 @@ std::vector<ParamDecl> control_tree_params() {
       {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
       {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
       // Inner augmented Lagrangian (original: mu = 1).
-      {"rho_kin", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the kinematic equalities (original: 1)"},
-      {"rho_obs", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the obstacle and hypothesis circles (original: 1)"},
+      {"rho_kin", K::kNumber, 1000.0, "", 1e-6, big, {}, "penalty of the kinematic equalities (original: 1; the same scaling as cmpc, see README)"},
+      {"rho_obs", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of the obstacle and hypothesis circles (original: 1; as cmpc)"},
       {"rho_input", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the input limits (original: 1)"},
       // Consensus ADMM schedule and stopping rule (original obstacle example).
       {"mu_init", K::kNumber, 2.0, "", 1e-6, big, {}, "ADMM penalty mu in iteration 1 (iteration 0 uses mu = 0) (original: 2)"},
@@ -309,6 +309,7 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
 void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const double inflate = obs.robot->bounding_radius() + safety_margin_;
   branch::set_measured_state(obs, v_ref_param_, problem_);
+  const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
   branch::obstacles_in_range(obs, obstacle_range_, obstacle_order_);
 
   // Branches: present/absent combinations with their probabilities.
@@ -320,7 +321,7 @@ void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceRes
   for (int b = 0; b < problem_.n_branches; ++b) {
     solver::BranchSpec& spec = problem_.branches[b];
     spec = solver::BranchSpec{};
-    spec.guidance = Eigen::Vector2d(guide.point.x, guide.point.y);
+    spec.guidance = Eigen::Vector2d(target.x, target.y);
     spec.consensus_weight = branch_p_[b];  // z = Σ_b P(b)·x_b on the trunk
     branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, spec);
     // Present hypotheses: static keep-out circles at every state, trunk included.

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "occnav/planning/guidance.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
 #include "occnav/planning/plan.hpp"
@@ -15,6 +16,13 @@ namespace occnav::branch {
 
 // Measured state s(0), previous input u(−1), reference speed (`v_ref_param` < 0 takes the
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.
+// The terminal target of C_guide (eq. cost). The guidance point is the point of the guidance path
+// at arc length `reach` = v_ref·T_h, clamped to the goal. When the goal is nearer than that, the
+// target continues past the goal along the path's last direction by the remaining reach, so the
+// robot crosses the goal at cruise speed (C_vel keeps pulling toward v_ref, and a target on the
+// goal would make the plan loop around it); the episode ends when the goal is reached.
+Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach);
+
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
 
 // Indices into obs.obstacles of the visible obstacles whose bounding circle comes within `range`

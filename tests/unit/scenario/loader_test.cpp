@@ -109,16 +109,16 @@ TEST(Loader, PaperScenarioHasTheValuesWrittenInIt) {
   EXPECT_EQ(s.sim.control_rate, 10.0);
   EXPECT_EQ(s.sim.time_limit, 40.0);
   EXPECT_FALSE(s.sim.stop_on_collision);
-  ASSERT_EQ(s.obstacles.size(), 16u);
+  ASSERT_EQ(s.obstacles.size(), 14u);
   EXPECT_EQ(s.obstacles[2].name, "Obs3");
-  EXPECT_EQ(s.obstacles[2].box.c, (Vec2{16.0, 1.85}));
+  EXPECT_EQ(s.obstacles[2].box.c, (Vec2{15.5, 1.65}));
   EXPECT_EQ(s.obstacles[2].box.size, (Vec2{1.5, 1.5}));  // from default_obstacle_size
   EXPECT_FALSE(s.obstacles[2].motion.has_value());
   ASSERT_TRUE(s.obstacles[3].motion.has_value());
   EXPECT_EQ(s.obstacles[3].name, "Obs4");
   EXPECT_EQ(s.obstacles[3].motion->velocity, -0.8);
   EXPECT_EQ(s.obstacles[3].motion->trigger_distance, 2.0);
-  EXPECT_EQ(s.obstacles[3].motion->travel, 4.0);
+  EXPECT_EQ(s.obstacles[3].motion->travel, 3.3);
   // The obstacle remembers where its entry is: "  - name: Obs4" is a block map whose first key
   // starts at column 5.
   EXPECT_EQ(s.obstacles[3].where.file, kPaper);

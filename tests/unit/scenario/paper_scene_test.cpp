@@ -137,7 +137,7 @@ TEST(PaperScene, LeavesPassagesAndAFreeLane) {
     const ObstacleSpec& a = s.obstacles[i];
     const Aabb box_a = aabb(a.box.c, a.box.size);
     // Nothing stands on the route: the lane |y| < 0.9 m is free (0.7 m each side of the car).
-    EXPECT_GE(std::min(std::abs(box_a.y0), std::abs(box_a.y1)), 0.9) << a.name;
+    EXPECT_GE(std::min(std::abs(box_a.y0), std::abs(box_a.y1)), 0.9 - 1e-9) << a.name;
     EXPECT_FALSE(box_a.y0 < 0.0 && box_a.y1 > 0.0) << a.name;
     for (std::size_t j = i + 1; j < s.obstacles.size(); ++j) {
       const ObstacleSpec& b = s.obstacles[j];
