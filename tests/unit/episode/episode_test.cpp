@@ -6,6 +6,7 @@
 
 #include "occnav/episode/episode.hpp"
 #include "occnav/episode/result_io.hpp"
+#include "occnav/planning/registry.hpp"
 
 namespace occnav {
 namespace {
@@ -188,6 +189,22 @@ TEST(Episode, SameCaseTwiceGivesIdenticalTraces) {
     if (ma[i].first.find("_ms_") == std::string::npos) {
       EXPECT_EQ(ma[i].second, mb[i].second) << ma[i].first;
     }
+}
+
+TEST(Episode, EveryRegisteredPlannerIsDeterministic) {
+  // A short stretch of the occluded scene, twice per planner: identical traces (timings aside).
+  Scenario s = occluded();
+  s.sim.time_limit = 2.0;
+  for (const auto& info : planner_registry()) {
+    SCOPED_TRACE(info.name);
+    EpisodeOptions o;
+    o.planner = info.name;
+    const EpisodeResult a = run_episode(s, o);
+    const EpisodeResult b = run_episode(s, o);
+    EXPECT_EQ(a.status, b.status);
+    ASSERT_EQ(a.record.trace.size(), b.record.trace.size());
+    for (std::size_t i = 0; i < a.record.trace.size(); ++i) expect_same_rows(a.record.trace[i], b.record.trace[i]);
+  }
 }
 
 TEST(Episode, RecordsOneStepPerPlanAndTheyRoundTripThroughJson) {
