@@ -190,6 +190,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         // Plan; a planner that throws ends the episode with an error status, not the program.
         TraceRow row = make_row(t, true);
         const Plan* plan = nullptr;
+        if (options.on_observation) options.on_observation(obs);
         try {
           plan = &planner->plan(obs);
         } catch (const std::exception& e) {

@@ -12,6 +12,7 @@
 
 #include "occnav/episode/metrics.hpp"
 #include "occnav/episode/record.hpp"
+#include "occnav/planning/observation.hpp"
 #include "occnav/planning/params.hpp"
 #include "occnav/scenario/scenario.hpp"
 
@@ -25,6 +26,10 @@ struct EpisodeOptions {
   double wall_clock_limit_s = 0.0;     // 0: none; else the episode stops with an error status
   // Called after every control step (for progress, live snapshots); may be empty.
   std::function<void(const RecordedStep&)> on_step;
+  // Called right before every plan() call with the Observation the planner is given (for
+  // recording and replaying planner inputs, e.g. bench_planners); may be empty. The
+  // Observation's raw pointers point into the Scenario: a copy stays valid while it lives.
+  std::function<void(const Observation&)> on_observation;
 };
 
 struct EpisodeResult {
