@@ -21,8 +21,8 @@
 //          [--problems FILE] [--save FILE] [--csv FILE] [--tol T] [--mu-strategy S] [--parallel]
 //          [--same-tol D] [--gap-floor F] [--repeats R] [--driver tracker|cmpc] [--diagnose N]
 //          [--ipopt-print-level L] [--quiet]
-// Defaults: scenarios/paper.yaml plus 4 generated corridor scenes, every 2nd control step, 200
-// problems, the robot driven by the `tracker` (see record_episode), Ipopt tol 1e-6.
+// Defaults: scenarios/paper.yaml plus 4 generated corridor scenes, every control step, 200
+// problems, the robot driven by the cmpc planner itself (see record_episode), Ipopt tol 1e-6.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -233,10 +233,10 @@ struct Row {
 struct Args {
   std::vector<std::string> scenarios;
   int generated = 4;
-  int stride = 2;
+  int stride = 1;
   int max_problems = 200;
-  std::string driver = "tracker";
-  int diagnose = 20;
+  std::string driver = "cmpc";
+  int diagnose = 10;
   std::string problems_file, save_file, csv_file;
   oracle::OracleOptions ipopt;
   bool parallel = false;
