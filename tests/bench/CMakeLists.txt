@@ -19,3 +19,10 @@ if(TARGET occnav_oracle)
   add_executable(bench_ipopt_compare ipopt_compare.cpp)
   target_link_libraries(bench_ipopt_compare PRIVATE occnav_oracle occnav_sweep occnav_warnings)
 endif()
+
+# ---- planners (issue 3): plan() of every planner replaying observations recorded on scenarios/paper.yaml;
+#      targets cmpc median ≤ 1 ms, p99 ≤ 5 ms ----
+if(benchmark_FOUND)
+  add_executable(bench_planners bench_planners.cpp)
+  target_link_libraries(bench_planners PRIVATE occnav_episode benchmark::benchmark occnav_warnings)
+endif()
