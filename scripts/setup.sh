@@ -42,7 +42,7 @@ occnav_build() {
   fi
   echo "occnav: building in $OCCNAV_BUILD ($OCCNAV_JOBS jobs)" >&2
   if ! cmake --build "$OCCNAV_BUILD" -j"$OCCNAV_JOBS" >"$log" 2>&1; then
-    grep -E -A6 "error|Error" "$log" | head -100 >&2 || true
+    grep -E -B2 -A6 "error|Error|undefined reference" "$log" | head -100 >&2 || true
     mv "$log" "$OCCNAV_BUILD/build.log"
     echo "occnav: build failed (full log: $OCCNAV_BUILD/build.log)" >&2
     exit 1

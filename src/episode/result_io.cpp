@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -177,10 +178,17 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
     events.push_back(je);
   }
 
+  // The scenario file as an absolute path, so that `occnav render` finds it from any folder.
+  std::string file = scenario.source_file;
+  if (!file.empty()) {
+    std::error_code ec;
+    const auto abs = std::filesystem::absolute(file, ec);
+    if (!ec) file = abs.lexically_normal().string();
+  }
   const SimSpec& sim = scenario.sim;
   return {{"status", r.status},
           {"scenario",
-           {{"name", r.scenario_name}, {"file", scenario.source_file}, {"seed", r.seed},
+           {{"name", r.scenario_name}, {"file", file}, {"seed", r.seed},
             {"scenario_seed", scenario.seed}, {"obstacles", scenario.obstacles.size()}}},
           {"planner",
            {{"name", r.planner}, {"paper_name", paper_name}, {"params", params},
