@@ -140,12 +140,15 @@ void branch_iteration(const ProblemSpec& p, int z, BranchWork& b, const Consensu
   for (int round = 0; round < in.max_al_rounds; ++round) {
     // Newton phase: linearise, test, step; the last linearisation gives ‖∇L_z‖ at the result.
     for (int it = 0;; ++it) {
-      const double l0 = linearize(p, z, b.x.data(), b.duals, cons, rule, b.grad.data(), b.d.data(), b.e.data());
+      // No Newton step follows the last linearisation: its Hessian blocks would go unused.
+      const double l0 = it >= in.max_newton_steps
+                            ? gradient(p, z, b.x.data(), b.duals, cons, rule, b.grad.data())
+                            : linearize(p, z, b.x.data(), b.duals, cons, rule, b.grad.data(), b.d.data(), b.e.data());
       b.report.grad_norm = std::sqrt(squared_norm(b.grad.data(), n));
       if (!std::isfinite(b.report.grad_norm) || b.report.grad_norm <= in.grad_tol || it >= in.max_newton_steps) break;
       const double moved = newton_step(p, z, b, cons, rule, in, l0);
       if (moved <= in.step_tol) {  // converged in x (or stuck): refresh the gradient and stop
-        linearize(p, z, b.x.data(), b.duals, cons, rule, b.grad.data(), b.d.data(), b.e.data());
+        gradient(p, z, b.x.data(), b.duals, cons, rule, b.grad.data());
         b.report.grad_norm = std::sqrt(squared_norm(b.grad.data(), n));
         break;
       }

@@ -72,7 +72,9 @@ inline State kin_residual(const State& sk, const StageVec& xk, double dt, Jac3* 
   return h;
 }
 
-template <bool kDerivs>
+// kDerivs: also the gradient; kHess (only with kDerivs): also the Gauss-Newton Hessian blocks.
+// The gradient is computed by the same operations with or without kHess.
+template <bool kDerivs, bool kHess = kDerivs>
 double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDuals& du, const ConsensusTerm& cons,
                 PenaltyRule rule, StageVec* grad, StageMat* d, StageMat* e) {
   const int n = p.horizon;
@@ -85,8 +87,10 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   if constexpr (kDerivs) {
     for (int k = 0; k < n; ++k) {
       grad[k].setZero();
-      d[k].setZero();
-      e[k].setZero();
+      if constexpr (kHess) {
+        d[k].setZero();
+        e[k].setZero();
+      }
     }
   }
   double L = 0.0;
@@ -101,7 +105,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     L += w.w_vel * ev * ev;
     if constexpr (kDerivs) {
       grad[k](kIv) += 2.0 * w.w_vel * ev;
-      d[k](kIv, kIv) += 2.0 * w.w_vel;
+      if constexpr (kHess) d[k](kIv, kIv) += 2.0 * w.w_vel;
     }
 
     // C_acc of eq. (cost): w_acc·((u_k − u_{k−1})/Δt)², both components
@@ -110,11 +114,13 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       L += c_acc * du_i * du_i;
       if constexpr (kDerivs) {
         grad[k](i) += 2.0 * c_acc * du_i;
-        d[k](i, i) += 2.0 * c_acc;
+        if constexpr (kHess) d[k](i, i) += 2.0 * c_acc;
         if (has_prev) {
           grad[k - 1](i) -= 2.0 * c_acc * du_i;
-          d[k - 1](i, i) += 2.0 * c_acc;
-          e[k](i, i) -= 2.0 * c_acc;
+          if constexpr (kHess) {
+            d[k - 1](i, i) += 2.0 * c_acc;
+            e[k](i, i) -= 2.0 * c_acc;
+          }
         }
       }
     }
@@ -127,11 +133,13 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       if constexpr (kDerivs) {
         const State m = du.kin[k] + 2.0 * rho_kin * h;
         grad[k].noalias() += jk.transpose() * m;
-        d[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jk);
+        if constexpr (kHess) d[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jk);
         if (has_prev) {
           grad[k - 1].noalias() += jp.transpose() * m;
-          d[k - 1].noalias() += (2.0 * rho_kin) * (jp.transpose() * jp);
-          e[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jp);
+          if constexpr (kHess) {
+            d[k - 1].noalias() += (2.0 * rho_kin) * (jp.transpose() * jp);
+            e[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jp);
+          }
         }
       }
     }
@@ -152,7 +160,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
           const Eigen::Vector2d dg = -2.0 * dp;  // ∇_p g
           const double m = lam + (active ? 2.0 * rho * g : 0.0);
           grad[k].segment<2>(kIpx) += m * dg;
-          if (active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
+          if (kHess && active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
         }
       }
     }
@@ -171,7 +179,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
           const double m = lam + (active ? 2.0 * rho * g : 0.0);
           grad[k].head<2>() += m * r.a;
           if (has_prev) grad[k - 1](kIv) += m * r.a_prev;
-          if (active) {
+          if (kHess && active) {
             d[k].topLeftCorner<2, 2>().noalias() += (2.0 * rho) * (r.a * r.a.transpose());
             if (has_prev && r.a_prev != 0.0) {
               d[k - 1](kIv, kIv) += 2.0 * rho * r.a_prev * r.a_prev;
@@ -188,7 +196,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       L += du.cons[k].cwiseProduct(cons.mask).dot(diff) + cons.rho * diff.squaredNorm();
       if constexpr (kDerivs) {
         grad[k] += cons.mask.cwiseProduct(du.cons[k] + 2.0 * cons.rho * diff);
-        d[k].diagonal() += (2.0 * cons.rho) * cons.mask;
+        if constexpr (kHess) d[k].diagonal() += (2.0 * cons.rho) * cons.mask;
       }
     }
   }
@@ -199,8 +207,10 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     L += w.w_guide * dp.squaredNorm();
     if constexpr (kDerivs) {
       grad[n - 1].segment<2>(kIpx) += 2.0 * w.w_guide * dp;
-      d[n - 1](kIpx, kIpx) += 2.0 * w.w_guide;
-      d[n - 1](kIpy, kIpy) += 2.0 * w.w_guide;
+      if constexpr (kHess) {
+        d[n - 1](kIpx, kIpx) += 2.0 * w.w_guide;
+        d[n - 1](kIpy, kIpy) += 2.0 * w.w_guide;
+      }
     }
   }
   return L;
@@ -216,6 +226,11 @@ double lagrangian(const ProblemSpec& p, int branch, const StageVec* x, const Bra
 double linearize(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
                  const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad, StageMat* d, StageMat* e) {
   return evaluate<true>(p, branch, x, duals, cons, rule, grad, d, e);
+}
+
+double gradient(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
+                const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad) {
+  return evaluate<true, false>(p, branch, x, duals, cons, rule, grad, nullptr, nullptr);
 }
 
 Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {

@@ -59,6 +59,11 @@ double lagrangian(const ProblemSpec& p, int branch, const StageVec* x, const Bra
 double linearize(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
                  const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad, StageMat* d, StageMat* e);
 
+// L_z and its gradient only (the same values linearize() gives, without the Hessian blocks; for
+// a final gradient-norm test).
+double gradient(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
+                const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad);
+
 // Residual summary of a primal point (units as stated; all ≥ 0).
 struct Feasibility {
   double kin = 0.0;      // max |H_kin| component, m or rad
