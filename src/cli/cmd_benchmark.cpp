@@ -1,4 +1,4 @@
-// `occnav benchmark [SCENARIO] [--planner A,B] [--repeat N] [--json FILE]`
+// `occnav benchmark [SCENARIO] [--planner A,B] [--repeat N] [--threads N] [--json FILE]`
 // Times plan() of each planner on this machine, the way tests/bench/bench_planners does but
 // without Google Benchmark: one episode of planner P records the Observation P is given before
 // each plan() call; a fresh P then replays that sequence in order (warm starts evolve as in the
@@ -7,6 +7,7 @@
 // mean ADMM iterations and fallbacks, and the paper's 40.78 ms as a ratio of cmpc's median.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -35,6 +37,7 @@ struct BenchmarkOptions {
   std::string scenario;
   std::vector<std::string> planners;
   int repeat = 5;
+  int threads = 0;  // 0: TBB's default; 1: branches solved serially
   std::string json;
 };
 
@@ -44,11 +47,19 @@ struct PlannerTiming {
   int calls = 0;         // timed calls (repeat × observations)
   double p50 = 0, p90 = 0, p99 = 0, max = 0, mean = 0;  // plan() wall time, ms
   double solve_p50 = 0;  // optimiser time, ms
+  double cpu_p50 = 0, cpu_p99 = 0;  // the calling thread's CPU time, ms
   double iterations_mean = 0;
   int fallbacks = 0;     // in one episode pass
   bool episode_collision = false;
   std::string episode_status;
 };
+
+// CPU time of the calling thread, ms (excludes time spent descheduled on a busy machine).
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 double quantile_sorted(const std::vector<double>& v, double q) {
   if (v.empty()) return 0.0;
@@ -94,17 +105,21 @@ PlannerTiming measure(const Scenario& scenario, const std::string& name, int rep
     if (p.telemetry.fallback || p.status == PlanStatus::kFallback) ++t.fallbacks;
   }
 
-  std::vector<double> ms, solve;
+  std::vector<double> ms, solve, cpu;
   ms.reserve(observations.size() * static_cast<std::size_t>(repeat));
   solve.reserve(ms.capacity());
+  cpu.reserve(ms.capacity());
   double its = 0.0;
   for (int r = 0; r < repeat; ++r) {
     planner->reset(episode.seed);
     for (const Observation& o : observations) {
+      const double c0 = thread_cpu_ms();
       const auto t0 = Clock::now();
       const Plan& p = planner->plan(o);
       const auto t1 = Clock::now();
+      const double c1 = thread_cpu_ms();
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      cpu.push_back(c1 - c0);
       solve.push_back(p.telemetry.solve_ms);
       its += p.telemetry.iterations;
     }
@@ -115,6 +130,9 @@ PlannerTiming measure(const Scenario& scenario, const std::string& name, int rep
   t.mean = sum / static_cast<double>(ms.size());
   std::sort(ms.begin(), ms.end());
   std::sort(solve.begin(), solve.end());
+  std::sort(cpu.begin(), cpu.end());
+  t.cpu_p50 = quantile_sorted(cpu, 0.50);
+  t.cpu_p99 = quantile_sorted(cpu, 0.99);
   t.p50 = quantile_sorted(ms, 0.50);
   t.p90 = quantile_sorted(ms, 0.90);
   t.p99 = quantile_sorted(ms, 0.99);
@@ -137,6 +155,9 @@ int run_benchmark(const BenchmarkOptions& o) {
       throw InputError("--json: folder '" + parent.string() + "' does not exist");
   }
 
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
   const std::string load_before = load_average();
   std::vector<PlannerTiming> rows;
   for (const std::string& n : names) {
@@ -147,15 +168,18 @@ int run_benchmark(const BenchmarkOptions& o) {
 
   std::cout << "plan() wall time on " << path << " (" << o.repeat << " timed passes over each planner's own "
             << "recorded observations; build " << OCCNAV_BUILD_TYPE << ", " << std::thread::hardware_concurrency()
-            << " hardware threads, load average " << load_before << " before, " << load_after << " after)\n\n";
+            << " hardware threads, " << (o.threads > 0 ? std::to_string(o.threads) : std::string("all"))
+            << " used, load average " << load_before << " before, " << load_after << " after)\n\n";
   std::cout << "| planner | calls | plan p50 ms | plan p90 ms | plan p99 ms | plan max ms | solve p50 ms | "
-               "iterations mean | fallbacks |\n";
-  std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+               "iterations mean | fallbacks | cpu p50 ms | cpu p99 ms |\n";
+  std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PlannerTiming& t : rows)
     std::cout << "| " << t.planner << " | " << t.calls << " | " << fmt(t.p50, 4) << " | " << fmt(t.p90, 4) << " | "
               << fmt(t.p99, 4) << " | " << fmt(t.max, 4) << " | " << fmt(t.solve_p50, 4) << " | " << fmt(t.iterations_mean, 1)
-              << " | " << t.fallbacks << " |\n";
-  std::cout << "\nfallbacks: per episode pass; calls = passes × observations per episode.\n";
+              << " | " << t.fallbacks << " | " << fmt(t.cpu_p50, 4) << " | " << fmt(t.cpu_p99, 4) << " |\n";
+  std::cout << "\nfallbacks: per episode pass; calls = passes × observations per episode. cpu: the calling "
+               "thread's CPU time (excludes time descheduled on a busy machine; the whole call's work only with "
+               "--threads 1).\n";
   for (const PlannerTiming& t : rows)
     if (t.planner == "cmpc" && t.p50 > 0.0)
       std::cout << "paper's CMPC time 40.78 ms / our cmpc median " << fmt(t.p50, 4) << " ms = "
@@ -171,6 +195,7 @@ int run_benchmark(const BenchmarkOptions& o) {
     out["build_type"] = OCCNAV_BUILD_TYPE;
     out["git_commit"] = OCCNAV_GIT_COMMIT;
     out["hardware_threads"] = std::thread::hardware_concurrency();
+    out["threads"] = o.threads;
     out["load_average_before"] = load_before;
     out["load_average_after"] = load_after;
     out["paper_cmpc_ms"] = kPaperCmpcMs;
@@ -179,6 +204,7 @@ int run_benchmark(const BenchmarkOptions& o) {
       list.push_back({{"planner", t.planner}, {"observations", t.observations}, {"calls", t.calls},
                       {"plan_ms_p50", t.p50}, {"plan_ms_p90", t.p90}, {"plan_ms_p99", t.p99},
                       {"plan_ms_max", t.max}, {"plan_ms_mean", t.mean}, {"solve_ms_p50", t.solve_p50},
+                      {"cpu_ms_p50", t.cpu_p50}, {"cpu_ms_p99", t.cpu_p99},
                       {"iterations_mean", t.iterations_mean}, {"fallbacks", t.fallbacks},
                       {"episode_collision", t.episode_collision}, {"episode_status", t.episode_status}});
     out["planners"] = list;
@@ -199,6 +225,8 @@ Command make_benchmark_command() {
                 ->delimiter(',');
             sub->add_option("--repeat,-n", o->repeat, "Timed passes over each recorded episode")
                 ->check(CLI::PositiveNumber);
+            sub->add_option("--threads", o->threads, "Limit TBB to this many threads (1: branches solved serially; 0: all)")
+                ->check(CLI::NonNegativeNumber);
             sub->add_option("--json", o->json, "Also write the numbers to this JSON file");
             return [o] { return run_benchmark(*o); };
           }};

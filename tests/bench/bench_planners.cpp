@@ -10,7 +10,9 @@
 // not timed (warm-up: page faults, lazily sized buffers).
 //
 // Counters per planner: p50_ms, p99_ms, max_ms of the plan() wall time (steady_clock around each
-// call, percentiles over all timed calls), solve_p50_ms (the optimiser's own time), admm_its
+// call, percentiles over all timed calls), solve_p50_ms (the optimiser's own time), cpu_p50_ms and
+// cpu_p99_ms (the calling thread's CPU time: the whole call's work under BM_PlanSerial, a
+// load-independent figure on a busy machine; under BM_Plan it misses the TBB workers), admm_its
 // (mean ADMM iterations per call), fallbacks (in one pass), calls (observations per pass).
 // Targets on the build machine (issue 3): cmpc median ≤ 1 ms, p99 ≤ 5 ms; the paper reports
 // 40.78 ms. BM_PlanSerial repeats the multi-branch planners with TBB limited to one thread.
@@ -20,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -37,6 +40,14 @@ namespace {
 
 using namespace occnav;
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the calling thread, ms: unlike wall time it excludes time the thread spent
+// descheduled on a loaded machine (but also TBB workers' share of a parallel solve).
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 const Scenario& paper_scenario() {
   static const Scenario s = load_scenario_file(std::string(OCCNAV_SOURCE_DIR) + "/scenarios/paper.yaml");
@@ -90,9 +101,10 @@ void BM_Plan(benchmark::State& state, const std::string& name, int threads) {
     fallbacks += (p.telemetry.fallback || p.status == PlanStatus::kFallback) ? 1.0 : 0.0;
   }
 
-  std::vector<double> ms, solve_ms;
+  std::vector<double> ms, solve_ms, cpu_ms;
   ms.reserve(1 << 16);
   solve_ms.reserve(1 << 16);
+  cpu_ms.reserve(1 << 16);
   double its = 0.0;
   std::size_t i = 0;
   planner->reset(rec.seed);
@@ -103,11 +115,14 @@ void BM_Plan(benchmark::State& state, const std::string& name, int threads) {
       i = 0;
       state.ResumeTiming();
     }
+    const double c0 = thread_cpu_ms();
     const auto t0 = Clock::now();
     const Plan& p = planner->plan(rec.observations[i]);
     const auto t1 = Clock::now();
+    const double c1 = thread_cpu_ms();
     benchmark::DoNotOptimize(p.v_cmd);
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    cpu_ms.push_back(c1 - c0);
     solve_ms.push_back(p.telemetry.solve_ms);
     its += p.telemetry.iterations;
     ++i;
@@ -117,6 +132,8 @@ void BM_Plan(benchmark::State& state, const std::string& name, int threads) {
   state.counters["p99_ms"] = quantile(ms, 0.99);
   state.counters["max_ms"] = quantile(ms, 1.0);
   state.counters["solve_p50_ms"] = quantile(solve_ms, 0.50);
+  state.counters["cpu_p50_ms"] = quantile(cpu_ms, 0.50);
+  state.counters["cpu_p99_ms"] = quantile(cpu_ms, 0.99);
   state.counters["admm_its"] = its / std::max(1.0, calls);
   state.counters["fallbacks"] = fallbacks;  // in one pass
   state.counters["calls"] = static_cast<double>(n);
