@@ -1,5 +1,7 @@
 // `occnav table DB --layout comparison|ablation [--format md|csv|tex|json]`: the paper's Table I
-// or II from a results database, to stdout or --out FILE (written atomically).
+// or II from a results database, to stdout or --out FILE (written atomically: a temporary file,
+// then a rename). An existing FILE is replaced only with --force.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +15,7 @@ namespace {
 
 struct TableArgs {
   std::string db, layout = "comparison", format = "md", family, scenario, out;
+  bool force = false;
 };
 
 }  // namespace
@@ -27,9 +30,18 @@ Command make_table_command() {
             sub->add_option("--family", a->family, "Only this scenario family (e.g. corridor, or a scenario name)");
             sub->add_option("--scenario", a->scenario, "Only this scenario");
             sub->add_option("--out", a->out, "Write to this file instead of stdout");
+            sub->add_flag("--force", a->force, "Replace an existing --out file");
             return [a] {
               const TableLayout layout = parse_table_layout(a->layout);
               const TableFormat format = parse_table_format(a->format);
+              if (!a->out.empty()) {
+                std::error_code ec;
+                const auto st = std::filesystem::status(a->out, ec);
+                if (std::filesystem::is_directory(st))
+                  throw InputError("--out '" + a->out + "' is a folder; give a file name");
+                if (std::filesystem::exists(st) && !a->force)
+                  throw InputError("--out '" + a->out + "' exists (use --force to replace it)");
+              }
               const ResultsDb db = ResultsDb::open_existing(a->db);
               const std::string text = format_table(build_table(db.episodes(), layout, {a->family, a->scenario}), format);
               if (a->out.empty()) std::cout << text;

@@ -1,5 +1,8 @@
-// `occnav validate FILE...`: loads and checks each scenario file without running it. Prints
-// "FILE: ok" or the error (which names file, line, key and value); exit 2 if any file is bad.
+// `occnav validate FILE...`: loads and checks each scenario or suite file without running it.
+// Prints "FILE: ok" or the error (which names file, line, key and value); exit 2 if any file is bad.
+// A file whose top level is a map with both `planners:` and `scenarios:` keys is a suite: it is
+// loaded and expanded (planners, parameters, grid and every scenario file it names are checked);
+// anything else is read as a scenario.
 #include <exception>
 #include <iostream>
 #include <memory>
@@ -7,17 +10,38 @@
 #include "commands.hpp"
 #include "occnav/core/error.hpp"
 #include "occnav/scenario/loader.hpp"
+#include "occnav/scenario/yaml_reader.hpp"
+#include "occnav/sweep/suite.hpp"
 
 namespace occnav::cli {
 
 namespace {
 
+// True when `text` parses as YAML whose top level is a map with `planners` and `scenarios`
+// (a suite); false for anything else, including text that does not parse (the scenario loader
+// then reports the error).
+bool looks_like_suite(const std::string& text, const std::string& file) {
+  try {
+    const YamlDocument doc = parse_yaml_text(text, file);
+    const YamlValue root = doc.root();
+    return root.is_map() && root.find("planners") && root.find("scenarios");
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 int validate(const std::vector<std::string>& files) {
   int bad = 0;
   for (const auto& f : files) {
     try {
-      load_scenario_file(f);
-      std::cout << f << ": ok\n";
+      const std::string text = read_input_file(f);
+      if (looks_like_suite(text, f)) {
+        const auto cases = expand_suite(load_suite_text(text, f));
+        std::cout << f << ": ok (suite, " << cases.size() << " cases)\n";
+      } else {
+        load_scenario_text(text, f);
+        std::cout << f << ": ok\n";
+      }
     } catch (const InputError& e) {
       ++bad;
       std::cout << std::flush;
@@ -36,8 +60,8 @@ int validate(const std::vector<std::string>& files) {
 Command make_validate_command() {
   return {"validate", [](CLI::App& app) -> std::function<int()> {
             auto files = std::make_shared<std::vector<std::string>>();
-            CLI::App* sub = app.add_subcommand("validate", "Check scenario files without running them");
-            sub->add_option("files", *files, "Scenario YAML files")->required();
+            CLI::App* sub = app.add_subcommand("validate", "Check scenario or suite files without running them");
+            sub->add_option("files", *files, "Scenario or suite YAML files")->required();
             return [files] { return validate(*files); };
           }};
 }

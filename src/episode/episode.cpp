@@ -59,6 +59,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
   result.overrides = options.overrides;
   std::unique_ptr<Planner> planner = make_planner(options.planner, scenario, options.overrides);
   result.params = planner->params();
+  if (options.configure_planner) options.configure_planner(*planner);
 
   const SimSpec& sim = scenario.sim;
   if (!(sim.physics_rate > 0.0) || !(sim.control_rate > 0.0) || sim.control_rate > sim.physics_rate)

@@ -20,6 +20,11 @@ inline constexpr std::size_t kMaxObstacles = 10000;
 inline constexpr std::size_t kMaxPathPoints = 10000;
 inline constexpr double kMaxPhysicsRate = 10000.0;  // Hz
 inline constexpr double kMaxTimeLimit = 3600.0;     // s
+// Episode length in steps (time_limit × rate): bounds run time and the trace's memory.
+inline constexpr double kMaxPhysicsSteps = 4e6;     // e.g. 3600 s at 1 kHz
+inline constexpr double kMaxControlSteps = 1e5;     // e.g. 3600 s at 25 Hz; a trace row each
+// Control steps × obstacles: the per-step obstacle snapshots `occnav run` records (≈ 50 B each).
+inline constexpr double kMaxObstacleSnapshots = 2e7;
 inline constexpr double kMaxSpeed = 100.0;          // any speed limit, m/s
 inline constexpr double kMaxAccel = 100.0;          // any acceleration limit, m/s²
 inline constexpr double kMaxObstacleSpeed = 50.0;   // |lateral velocity| of a mover, m/s

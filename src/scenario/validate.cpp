@@ -221,6 +221,25 @@ void check_scenario(const Scenario& s, const OriginMap* origins) {
                                    c.shown("sim.control_rate", format_number(s.sim.control_rate)) +
                                    " Hz (ratio " + ratio_text + ")");
   c.number("sim.time_limit", s.sim.time_limit, NumberRange::positive(kMaxTimeLimit, "s"));
+  // Episode length: steps, and the obstacle snapshots a recorded run keeps.
+  const double physics_steps = s.sim.time_limit * s.sim.physics_rate;
+  const double control_steps = s.sim.time_limit * s.sim.control_rate;
+  if (physics_steps > kMaxPhysicsSteps)
+    c.fail("sim.time_limit", "time_limit " + format_number(s.sim.time_limit) + " s at physics_rate " +
+                                 format_number(s.sim.physics_rate) + " Hz is " + format_number(physics_steps) +
+                                 " physics steps; the limit is " + format_number(kMaxPhysicsSteps) +
+                                 " (lower the time limit or the rate)");
+  if (control_steps > kMaxControlSteps)
+    c.fail("sim.time_limit", "time_limit " + format_number(s.sim.time_limit) + " s at control_rate " +
+                                 format_number(s.sim.control_rate) + " Hz is " + format_number(control_steps) +
+                                 " control steps; the limit is " + format_number(kMaxControlSteps) +
+                                 " (lower the time limit or the rate)");
+  const double snapshots = control_steps * static_cast<double>(s.obstacles.size());
+  if (snapshots > kMaxObstacleSnapshots)
+    c.fail("sim.time_limit", format_number(control_steps) + " control steps x " +
+                                 std::to_string(s.obstacles.size()) + " obstacles = " + format_number(snapshots) +
+                                 " obstacle snapshots; the limit is " + format_number(kMaxObstacleSnapshots) +
+                                 " (fewer obstacles, a shorter time limit or a lower control rate)");
 
   // ---- planner parameter overrides ----
   for (const auto& [planner, overrides] : s.planner_params) {

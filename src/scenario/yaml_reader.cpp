@@ -1,5 +1,8 @@
 #include "occnav/scenario/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -8,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace occnav {
 
@@ -336,6 +340,41 @@ YamlDocument::YamlDocument(YAML::Node root, std::string file)
 
 YamlValue YamlDocument::root() const { return YamlValue(root_, file_, ""); }
 
+namespace {
+
+// Records where each document starts; ignores everything else (no nodes are built).
+// Records where each document starts and where its first node is; builds nothing.
+struct DocumentStarts final : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;      // document start (the '---' line when there is one)
+  std::vector<YAML::Mark> first_node;  // first node of each document (its start when it has none)
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    first_node.push_back(mark);
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (fresh_ && !first_node.empty()) first_node.back() = m;
+    fresh_ = false;
+  }
+  bool fresh_ = false;
+};
+
+}  // namespace
+
 YamlDocument parse_yaml_text(const std::string& text, const std::string& file_name) {
   SourceLocation file_only;
   file_only.file = file_name;
@@ -347,7 +386,27 @@ YamlDocument parse_yaml_text(const std::string& text, const std::string& file_na
 
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
+    // Count the documents first, at most two. Not YAML::LoadAll: yaml-cpp 0.7 returns an empty
+    // document without consuming anything for a stray ',' outside [ ] (e.g. the text ", 7"), so
+    // LoadAll loops forever, allocating (found by fuzzing; tests/data/bad/syntax-stray-comma*.yaml).
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts counter;
+    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    const std::vector<YAML::Mark>& starts = counter.starts;
+    if (starts.size() == 2 && starts[0].pos == starts[1].pos) {
+      SourceLocation where = location_of(file_name, starts[1], "");
+      std::string message = "YAML syntax error: unexpected text where a value should start (a stray ',' or flow "
+                            "indicator outside [ ] or { }?)";
+      if (where.line > 0) message += " near \"" + escape(line_text(text, where.line)) + "\"";
+      throw InputError(where, message);
+    }
+    if (starts.size() == 2)
+      throw InputError(location_of(file_name, counter.first_node[1], ""),
+                       "more than one YAML document (a '---' separator, or text after the document that does not "
+                       "belong to it); expected exactly one");
+    if (!starts.empty()) docs.push_back(YAML::Load(text));
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(location_of(file_name, e.mark, ""),
                      "nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels (YAML parser limit " +
@@ -360,9 +419,6 @@ YamlDocument parse_yaml_text(const std::string& text, const std::string& file_na
   }
   if (docs.empty() || docs[0].IsNull() || !docs[0].IsDefined())
     throw InputError(file_only, "file is empty: no YAML document (only whitespace or comments)");
-  if (docs.size() > 1)
-    throw InputError(location_of(file_name, docs[1].Mark(), ""),
-                     "more than one YAML document (a '---' separator); expected exactly one");
   TreeWalk walk{file_name};
   walk.visit(docs[0], 0);
   return YamlDocument(docs[0], file_name);

@@ -212,7 +212,13 @@ std::vector<SweepCase> expand_suite(const Suite& suite) {
   std::vector<Loaded> scenes;
   for (const auto& src : suite.scenarios) {
     if (src.kind == ScenarioSource::Kind::kFile) {
-      auto s = std::make_shared<Scenario>(load_scenario_file(src.file));
+      // A bad scenario file is reported at the suite line that names it, then in its own words.
+      std::shared_ptr<Scenario> s;
+      try {
+        s = std::make_shared<Scenario>(load_scenario_file(src.file));
+      } catch (const InputError& e) {
+        throw InputError(src.where, std::string("scenario file: ") + e.what());
+      }
       scenes.push_back({s, scenario_content_hash(*s), s->name});
     } else {
       for (std::uint64_t k = 0; k < src.count; ++k) {

@@ -1,5 +1,6 @@
 #include "occnav/sweep/sweep.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +23,11 @@ using Clock = std::chrono::steady_clock;
 // Output of a program run with an argument vector (no shell); empty when it fails.
 std::string run_program(const std::vector<std::string>& argv, bool& ok) {
   ok = false;
+  // Everything the child needs is prepared before fork(): after it, in a multithreaded process,
+  // the child may only make async-signal-safe calls (no malloc, no stdio).
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   int fd[2];
   if (pipe(fd) != 0) return "";
   const pid_t pid = fork();
@@ -32,13 +38,10 @@ std::string run_program(const std::vector<std::string>& argv, bool& ok) {
   }
   if (pid == 0) {
     dup2(fd[1], STDOUT_FILENO);
-    std::FILE* devnull = std::fopen("/dev/null", "w");
-    if (devnull) dup2(fileno(devnull), STDERR_FILENO);
+    const int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0) dup2(devnull, STDERR_FILENO);
     close(fd[0]);
     close(fd[1]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
     _exit(127);
   }

@@ -18,6 +18,8 @@
 
 namespace occnav {
 
+class Planner;
+
 struct EpisodeOptions {
   std::string planner = "tracker";
   std::vector<std::pair<std::string, std::string>> overrides;  // "--set planner.KEY=VALUE" pairs
@@ -30,6 +32,9 @@ struct EpisodeOptions {
   // recording and replaying planner inputs, e.g. bench_planners); may be empty. The
   // Observation's raw pointers point into the Scenario: a copy stays valid while it lives.
   std::function<void(const Observation&)> on_observation;
+  // Test seam: called once with the planner right after it is built (before reset and the first
+  // plan), e.g. to arm CmpcPlanner::fault_injection(); may be empty. Empty changes nothing.
+  std::function<void(Planner&)> configure_planner;
 };
 
 struct EpisodeResult {

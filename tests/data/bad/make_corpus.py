@@ -60,6 +60,10 @@ CASES = [
      BASE + "---\nname: second\n", "name: second", ["more than one YAML document"]),
     ("syntax-stray-colon.yaml", "a scalar followed by a stray mapping",
      edit("  v_ref: 1.8\n", "  v_ref: 1.8: 2\n"), "  v_ref: 1.8: 2", ["YAML syntax error"]),
+    ("syntax-stray-comma.yaml", "a stray ',' where the document starts (yaml-cpp's LoadAll looped forever; fuzzing)",
+     ", 7, 20]\nname: x\n", ", 7, 20]", ["YAML syntax error", "stray ','"]),
+    ("syntax-stray-comma-after-list.yaml", "a stray ',' after a top-level list (looped forever; fuzzing)",
+     "- a\n, b\n", ", b", ["more than one YAML document"]),
     ("top-level-list.yaml", "the document is a list, not a map",
      "- name: x\n- robot: {}\n", "- name: x", ["expected a map"]),
     ("top-level-scalar.yaml", "the document is a plain string",
@@ -201,6 +205,14 @@ CASES = [
      ["sim.control_rate", "integer multiple", "30"]),
     ("rate-control-above-physics.yaml", "a control rate above the physics rate",
      edit("control_rate: 10", "control_rate: 200"), "control_rate: 200", ["sim.control_rate", "200"]),
+    ("limit-control-steps.yaml", "an hour at a 1 kHz control rate (3.6 million control steps; limit 10^5)",
+     edit("  physics_rate: 100\n  control_rate: 10\n  time_limit: 20",
+          "  physics_rate: 1000\n  control_rate: 1000\n  time_limit: 3600"), "  time_limit: 3600",
+     ["sim.time_limit", "control steps", "the limit is 100000"]),
+    ("limit-physics-steps.yaml", "an hour at 10 kHz physics (36 million physics steps; limit 4 million)",
+     edit("  physics_rate: 100\n  control_rate: 10\n  time_limit: 20",
+          "  physics_rate: 10000\n  control_rate: 10\n  time_limit: 3600"), "  time_limit: 3600",
+     ["sim.time_limit", "physics steps", "the limit is 4000000"]),
     # ---- cross-field rules ----
     ("start-inside-obstacle.yaml", "the start pose inside a block",
      edit("{name: Obs1, center: [8.0, 2.0]}", "{name: Obs1, center: [0.5, 0.0]}"), "  start:",
@@ -248,6 +260,138 @@ RUNTIME = [
 ]
 
 
+# ---- suites (files in suites/; `occnav validate` and `occnav sweep` must reject each) ----
+# A small valid suite; each case edits it. Scenario paths are relative to suites/.
+BASE_SUITE = """name: bad-suite
+planners: [tracker]
+scenarios:
+  - file: ../../../../scenarios/corridor.yaml
+seeds: [1, 2]
+grid:
+  planner.lookahead: [1.0, 2.0]
+wall_clock_limit: 60
+"""
+
+
+def sedit(old, new):
+    assert old in BASE_SUITE, old
+    return BASE_SUITE.replace(old, new, 1)
+
+
+def nested_suite(depth):
+    return sedit("wall_clock_limit: 60\n", "wall_clock_limit: " + "[" * depth + "1" + "]" * depth + "\n")
+
+
+# (file name, what it tests, body, text whose first line is the expected error line or None,
+#  expected substrings)
+SUITE_CASES = [
+    ("suite-syntax-unclosed-flow.yaml", "unclosed flow sequence in `planners`",
+     sedit("planners: [tracker]", "planners: [tracker"), None, ["YAML syntax error"]),
+    ("suite-syntax-tab-indent.yaml", "a tab in the indentation",
+     sedit("  planner.lookahead", "\tplanner.lookahead"), "\tplanner.lookahead", ["tab character"]),
+    ("suite-misspelled-key-seeds.yaml", "`seed` for `seeds` (suggestion)",
+     sedit("seeds: [1, 2]", "seed: [1, 2]"), "seed: [1, 2]", ["unknown key 'seed'", "did you mean 'seeds'"]),
+    ("suite-unknown-key.yaml", "an unknown top-level key",
+     BASE_SUITE + "threads: 4\n", "threads: 4", ["unknown key 'threads'"]),
+    ("suite-missing-name.yaml", "no `name`",
+     sedit("name: bad-suite\n", ""), None, ["name"]),
+    ("suite-type-planners-scalar.yaml", "planners given as one string, not a list",
+     sedit("planners: [tracker]", "planners: tracker"), "planners: tracker", ["planners"]),
+    ("suite-type-seeds-word.yaml", "a word for the seeds",
+     sedit("seeds: [1, 2]", "seeds: many"), "seeds: many", ["many"]),
+    ("suite-type-seed-negative.yaml", "a negative seed",
+     sedit("seeds: [1, 2]", "seeds: [1, -2]"), "seeds: [1, -2]", ["-2"]),
+    ("suite-type-grid-scalar.yaml", "grid values given as a scalar",
+     sedit("planner.lookahead: [1.0, 2.0]", "planner.lookahead: 1.0"), "planner.lookahead: 1.0",
+     ["grid values must be a list"]),
+    ("suite-empty-planners.yaml", "an empty planner list",
+     sedit("planners: [tracker]", "planners: []"), "planners: []", ["planners"]),
+    ("suite-empty-scenarios.yaml", "an empty scenario list",
+     sedit("scenarios:\n  - file: ../../../../scenarios/corridor.yaml", "scenarios: []"), "scenarios: []",
+     ["scenarios"]),
+    ("suite-unknown-planner.yaml", "a planner that is not registered",
+     sedit("planners: [tracker]", "planners: [tracker, rrt-star]"), None, ["rrt-star"]),
+    ("suite-duplicate-planner.yaml", "the same planner twice",
+     sedit("planners: [tracker]", "planners: [tracker, tracker]"), "planners: [tracker, tracker]",
+     ["listed twice"]),
+    ("suite-seed-range-reversed.yaml", "a seed range that ends before it starts",
+     sedit("seeds: [1, 2]", "seeds: {from: 10, to: 1}"), "seeds: {from: 10, to: 1}", ["before it starts"]),
+    ("suite-seed-range-huge.yaml", "a billion seeds",
+     sedit("seeds: [1, 2]", "seeds: {from: 1, to: 1000000000}"), "seeds: {from: 1", ["exceeds the limit"]),
+    ("suite-seeds-repeat.yaml", "a seed listed twice",
+     sedit("seeds: [1, 2]", "seeds: [1, 2, 1]"), "seeds: [1, 2, 1]", ["repeat"]),
+    ("suite-grid-key-no-prefix.yaml", "a grid key without `planner.`",
+     sedit("  planner.lookahead:", "  lookahead:"), "  lookahead:", ["planner.KEY"]),
+    ("suite-grid-unknown-param.yaml", "a grid over a parameter the planner does not have",
+     sedit("planner.lookahead", "planner.lookahed"), None, ["lookahed"]),
+    ("suite-grid-too-many-values.yaml", "a grid axis of 1001 values (limit 1000)",
+     sedit("[1.0, 2.0]", "[" + ", ".join("%d" % (i + 1) for i in range(1001)) + "]"), "  planner.lookahead:",
+     ["1000"]),
+    ("suite-grid-too-many-keys.yaml", "nine grid keys (limit 8)",
+     sedit("  planner.lookahead: [1.0, 2.0]\n",
+           "".join("  planner.k%d: [1, 2]\n" % i for i in range(9))), "  planner.k0:", ["limit is 8"]),
+    ("suite-too-many-cases.yaml", "100000 generated scenes x 100 seeds x 2 grid points (limit 10^6 cases)",
+     sedit("  - file: ../../../../scenarios/corridor.yaml",
+           "  - generate: {family: corridor, count: 100000}").replace("seeds: [1, 2]", "seeds: {from: 1, to: 100}"),
+     None, ["limit is 1000000"]),
+    ("suite-generate-count-huge.yaml", "a generator asked for 10^9 scenes",
+     sedit("  - file: ../../../../scenarios/corridor.yaml", "  - generate: {family: corridor, count: 1000000000}"),
+     "  - generate:", ["count"]),
+    ("suite-generate-unknown-family.yaml", "an unknown generator family",
+     sedit("  - file: ../../../../scenarios/corridor.yaml", "  - generate: {family: maze, count: 2}"),
+     "  - generate:", ["unknown generator family", "maze"]),
+    ("suite-generate-bad-param.yaml", "a generator parameter out of range",
+     sedit("  - file: ../../../../scenarios/corridor.yaml", "  - generate: {count: 2, params: {length: 1e9}}"),
+     None, ["length"]),
+    ("suite-nan-wall-clock.yaml", "`.nan` as the wall-clock limit",
+     sedit("wall_clock_limit: 60", "wall_clock_limit: .nan"), "wall_clock_limit: .nan", ["wall_clock_limit"]),
+    ("suite-negative-wall-clock.yaml", "a negative wall-clock limit",
+     sedit("wall_clock_limit: 60", "wall_clock_limit: -5"), "wall_clock_limit: -5", ["-5"]),
+    ("suite-nan-grid-value.yaml", "`.nan` as a grid value",
+     sedit("[1.0, 2.0]", "[1.0, .nan]"), None, ["lookahead"]),
+    ("suite-planner-params-unknown.yaml", "a misspelled fixed planner parameter",
+     BASE_SUITE + "planner_params:\n  tracker: {lookahed: 2.0}\n", None, ["lookahed"]),
+    ("suite-missing-scenario-file.yaml", "a scenario file that does not exist",
+     sedit("../../../../scenarios/corridor.yaml", "no-such-scenario.yaml"), "  - file:",
+     ["no-such-scenario.yaml"]),
+    ("suite-scenario-is-directory.yaml", "a folder where a scenario file belongs",
+     sedit("../../../../scenarios/corridor.yaml", ".."), "  - file:", ["directory"]),
+    ("suite-scenario-is-bad.yaml", "a scenario file that is itself bad (its error names that file)",
+     sedit("../../../../scenarios/corridor.yaml", "../nan-center.yaml"), "  - file:", ["nan-center.yaml"]),
+    ("suite-scenario-entry-both.yaml", "a scenario entry with both `file` and `generate`",
+     sedit("  - file: ../../../../scenarios/corridor.yaml",
+           "  - {file: ../../../../scenarios/corridor.yaml, generate: {count: 1}}"), "  - {file:", ["not both"]),
+    ("suite-deep-nesting.yaml", "a value nested 100 lists deep",
+     nested_suite(100), "wall_clock_limit:", ["deep"]),
+    ("suite-fuzz-stray-comma.yaml", "the fuzzer's hang: a stray ',' line after a comment (yaml-cpp looped forever)",
+     "# The paper's Table II: CMPC with consens}s segment lengths T_first_seed: 0\n , 7, 20]\n"
+     "wall_clock_limit: 300\n", " , 7, 20]", ["YAML syntax error"]),
+    ("suite-top-level-list.yaml", "a list of suites rather than a suite",
+     "- name: a\n  planners: [tracker]\n  scenarios: [x.yaml]\n", None, ["expected a map"]),
+]
+
+SUITE_RAW = [
+    ("suite-binary.yaml", "binary content after a suite's first line",
+     b"name: bin\nplanners: [tracker]\n\x00\x01\x02\xff\xfe scenarios: []\n"),
+    ("suite-empty.yaml", "an empty file (0 bytes)", b""),
+]
+
+
+def write_case(path, what, body, line_text, texts, kind):
+    header = ["# Bad %s: %s." % (kind, what)]
+    if line_text is not None:
+        header_len = len(header) + 1 + len(texts)
+        idx = [i for i, l in enumerate(body.split("\n")) if l.startswith(line_text) or line_text in l]
+        assert idx, (path, line_text)
+        header.append("# expect-line: %d" % (header_len + idx[0] + 1))
+    else:
+        header_len = len(header) + len(texts)
+    header += ["# expect-text: %s" % t for t in texts]
+    assert len(header) == header_len, path
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join(header) + "\n" + body)
+
+
 def main():
     for old in os.listdir(HERE):
         if old.endswith(".yaml"):
@@ -268,6 +412,16 @@ def main():
     for name, what, data in RAW:
         with open(os.path.join(HERE, name), "wb") as f:
             f.write(data)
+    suites = os.path.join(HERE, "suites")
+    os.makedirs(suites, exist_ok=True)
+    for old in os.listdir(suites):
+        if old.endswith(".yaml"):
+            os.remove(os.path.join(suites, old))
+    for name, what, body, line_text, texts in SUITE_CASES:
+        write_case(os.path.join(suites, name), what, body, line_text, texts, "suite")
+    for name, what, data in SUITE_RAW:
+        with open(os.path.join(suites, name), "wb") as f:
+            f.write(data)
     with open(os.path.join(HERE, "README.md"), "w") as f:
         f.write("# Bad-input corpus: scenario files occnav must reject\n\n")
         f.write("Every `.yaml` file here is a malformed scenario. Loading it (`load_scenario_file`,\n"
@@ -284,6 +438,20 @@ def main():
         for name, what in RUNTIME:
             f.write("| %s | %s |\n" % (name, what))
         f.write("\n%d files here plus %d cases generated by the test.\n" % (len(CASES) + len(RAW), len(RUNTIME)))
+        f.write("\n## Suites (`suites/`)\n\n"
+                "Every `.yaml` file in `suites/` is a malformed suite. `occnav validate` (which reads a file\n"
+                "whose top level has both `planners:` and `scenarios:` as a suite) and\n"
+                "`occnav sweep FILE --out DIR` must reject it with exit code 2, a message naming the file (and\n"
+                "the line where there is one), nothing written to DIR, within a second. The same header comments\n"
+                "give the expected line and text. `tests/unit/cli/bad_input_cli_test.cpp` runs both commands on\n"
+                "every scenario and suite file here, on this folder, on a missing file and on a 17 MiB file it\n"
+                "writes at run time.\n\n")
+        f.write("| file | what it tests |\n|---|---|\n")
+        for name, what, *_ in SUITE_CASES:
+            f.write("| `suites/%s` | %s |\n" % (name, what.replace("|", "\\|")))
+        for name, what, _ in SUITE_RAW:
+            f.write("| `suites/%s` | %s |\n" % (name, what))
+        f.write("\n%d suite files.\n" % (len(SUITE_CASES) + len(SUITE_RAW)))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,26 @@
+# Bad scenario: an hour at a 1 kHz control rate (3.6 million control steps; limit 10^5).
+# expect-line: 25
+# expect-text: sim.time_limit
+# expect-text: control steps
+# expect-text: the limit is 100000
+name: bad-example
+robot:
+  length: 0.8
+  width: 0.4
+  wheelbase: 0.5
+  v_ref: 1.8
+  start: {x: 0.0, y: 0.0, theta_deg: 0}
+  goal: {x: 20.0, y: 0.0}
+sensor:
+  range: 12.0
+  fov_deg: 120
+obstacles:
+  - {name: Obs1, center: [8.0, 2.0]}
+  - name: Obs2
+    center: [10.0, 2.0]
+    motion: {trigger_distance: 2.0, velocity: -0.8, travel: 3.5}
+sim:
+  physics_rate: 1000
+  control_rate: 1000
+  time_limit: 3600
+  stop_on_collision: false

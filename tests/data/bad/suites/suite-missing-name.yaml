@@ -1,0 +1,9 @@
+# Bad suite: no `name`.
+# expect-text: name
+planners: [tracker]
+scenarios:
+  - file: ../../../../scenarios/corridor.yaml
+seeds: [1, 2]
+grid:
+  planner.lookahead: [1.0, 2.0]
+wall_clock_limit: 60

@@ -1,0 +1,10 @@
+# Bad suite: unclosed flow sequence in `planners`.
+# expect-text: YAML syntax error
+name: bad-suite
+planners: [tracker
+scenarios:
+  - file: ../../../../scenarios/corridor.yaml
+seeds: [1, 2]
+grid:
+  planner.lookahead: [1.0, 2.0]
+wall_clock_limit: 60

@@ -1,0 +1,11 @@
+# Bad suite: planners given as one string, not a list.
+# expect-line: 5
+# expect-text: planners
+name: bad-suite
+planners: tracker
+scenarios:
+  - file: ../../../../scenarios/corridor.yaml
+seeds: [1, 2]
+grid:
+  planner.lookahead: [1.0, 2.0]
+wall_clock_limit: 60
