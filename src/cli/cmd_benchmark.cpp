@@ -223,10 +223,10 @@ Command make_benchmark_command() {
             sub->add_option("scenario", o->scenario, "Scenario YAML file (default scenarios/paper.yaml)");
             sub->add_option("--planner,-p", o->planners, "Planners, comma-separated (default: all registered)")
                 ->delimiter(',');
-            sub->add_option("--repeat,-n", o->repeat, "Timed passes over each recorded episode")
-                ->check(CLI::PositiveNumber);
+            sub->add_option("--repeat,-n", o->repeat, "Timed passes over each recorded episode (default 5)")
+                ->check(CLI::Range(1, 1000000));
             sub->add_option("--threads", o->threads, "Limit TBB to this many threads (1: branches solved serially; 0: all)")
-                ->check(CLI::NonNegativeNumber);
+                ->check(CLI::Range(0, 1024));
             sub->add_option("--json", o->json, "Also write the numbers to this JSON file");
             return [o] { return run_benchmark(*o); };
           }};
