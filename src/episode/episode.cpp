@@ -147,6 +147,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
 
   std::string stop_reason;  // empty while running
   try {
+    double stall_since = 0.0;  // last time the robot moved at stall_speed or faster, s
     while (true) {
       const double t = static_cast<double>(st.physics_step) / sim.physics_rate;  // exact for round rates
       const bool on_control_step = st.physics_step % substeps == 0;
@@ -155,6 +156,10 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       if (st.goal_reached) stop_reason = "goal";
       else if (st.collided && sim.stop_on_collision) stop_reason = "collision";
       else if (st.physics_step >= max_physics_steps) stop_reason = "time limit";
+      else if (options.stall_time > 0.0 && t - stall_since >= options.stall_time) {
+        rec.events.push_back({t, EventKind::kStalled, -1, "stood still"});
+        stop_reason = "stalled";
+      }
       else if (options.wall_clock_limit_s > 0.0 && on_control_step &&
                std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() >
                    options.wall_clock_limit_s) {
@@ -227,6 +232,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       world.step(dt, vehicle.state().pose, vehicle.state().velocity);
       ++st.physics_step;
       const double t1 = static_cast<double>(st.physics_step) / sim.physics_rate;
+      if (std::abs(vehicle.state().v) >= options.stall_speed) stall_since = t1;
 
       for (int i = 0; i < n_obstacles; ++i) {
         if (!st.triggered[i] && world.obstacle_triggered(i)) {

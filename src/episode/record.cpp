@@ -9,6 +9,7 @@ const char* to_string(EventKind k) {
     case EventKind::kCollision: return "collision";
     case EventKind::kClosestApproach: return "closest_approach";
     case EventKind::kGoalReached: return "goal_reached";
+    case EventKind::kStalled: return "stalled";
   }
   return "unknown";
 }

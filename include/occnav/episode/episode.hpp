@@ -25,6 +25,12 @@ struct EpisodeOptions {
   std::vector<std::pair<std::string, std::string>> overrides;  // "--set planner.KEY=VALUE" pairs
   std::optional<std::uint64_t> seed;   // replaces the scenario's seed
   bool record_steps = false;           // keep every step's plan and obstacles (for rendering)
+  // Deadlock stop: the episode ends (event "stalled", no success) once the robot has stood still,
+  // speed below stall_speed, for stall_time seconds in a row. 0 disables it. A robot that waits
+  // for a mover to pass resumes well within 10 s; one that stays put longer would do so until
+  // the time limit, which only costs simulation time.
+  double stall_time = 10.0;            // s
+  double stall_speed = 0.05;           // m/s
   double wall_clock_limit_s = 0.0;     // 0: none; else the episode stops with an error status
   // Called after every control step (for progress, live snapshots); may be empty.
   std::function<void(const RecordedStep&)> on_step;

@@ -37,7 +37,9 @@ struct TraceRow {
   bool planned = true;
 };
 
-enum class EventKind { kFirstSeen, kMoverStarted, kCollision, kClosestApproach, kGoalReached };
+// kStalled: the episode ended early because the robot stood still (speed below
+// EpisodeOptions::stall_speed) for EpisodeOptions::stall_time seconds (a deadlock, not a success).
+enum class EventKind { kFirstSeen, kMoverStarted, kCollision, kClosestApproach, kGoalReached, kStalled };
 const char* to_string(EventKind k);
 
 struct EpisodeEvent {
