@@ -206,6 +206,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     TableLayout layout;
     std::vector<std::string> families;
     std::vector<Table> tables;  // per family
+    std::vector<std::string> reached;  // per family: "goal reached" counts per planner and grid point
   };
   std::vector<Part> parts = {{"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, {}, {}},
                              {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, {}, {}}};
@@ -255,6 +256,23 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
         res.written.push_back(path);
       }
       part.tables.push_back(std::move(t));
+      // How many episodes reached the goal: a planner that never collides because it stalls
+      // (the deadlock stop, or the time limit) shows here, not in the collision column.
+      std::vector<std::pair<std::string, std::pair<int, int>>> reached;
+      for (const auto& r : rows) {
+        if (r.family != fam || r.status != "ok") continue;
+        const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+        auto it = std::find_if(reached.begin(), reached.end(), [&](const auto& e) { return e.first == key; });
+        if (it == reached.end()) it = reached.insert(reached.end(), {key, {0, 0}});
+        for (const auto& [k, v] : r.metrics)
+          if (k == "success") it->second.first += v != 0.0 ? 1 : 0;
+        ++it->second.second;
+      }
+      std::string line = "Goal reached (episodes): ";
+      for (std::size_t i = 0; i < reached.size(); ++i)
+        line += (i ? ", " : "") + reached[i].first + " " + std::to_string(reached[i].second.first) + "/" +
+                std::to_string(reached[i].second.second);
+      part.reached.push_back(line + ".");
     }
   }
   res.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -292,7 +310,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     for (std::size_t k = 0; k < part.tables.size(); ++k) {
       const std::string scope = family_scope(part.families[k], generated_count[part.families[k]]);
       r += "Ours, on " + scope + " (`" + part.name + "-" + part.families[k] + ".{md,csv,tex,json}`):\n\n" +
-           format_table(part.tables[k], TableFormat::kMarkdown) + "\n";
+           format_table(part.tables[k], TableFormat::kMarkdown) + "\n" + part.reached[k] + "\n\n";
       res.summary_text += (t1 ? "Table I" : "Table II") + std::string(" — ") + scope + "\n" +
                           format_table(part.tables[k], TableFormat::kMarkdown) + "\n";
     }
