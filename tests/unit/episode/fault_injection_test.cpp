@@ -101,6 +101,7 @@ TEST(FaultInjection, NaNAtEveryCallStillFinishesTheEpisode) {
   const EpisodeResult r = run_episode(s, eo);
   EXPECT_EQ(r.status, "ok");
   const int planned = static_cast<int>(r.record.trace.size()) - 1;  // the last row is the stop row
+  EXPECT_EQ(planned, 30);  // 3 s at 10 Hz: every step planned (by the fallback)
   EXPECT_EQ(r.metrics.fallback_count, planned);
   for (const auto& row : r.record.trace) {
     EXPECT_TRUE(std::isfinite(row.pose.p.x) && std::isfinite(row.pose.p.y));

@@ -18,7 +18,7 @@ const char* kSuite =
     "name: faults\n"
     "planners: [cmpc, tracker]\n"
     "scenarios:\n"
-    "  - generate: {count: 3, first_seed: 7, params: {length: 12, width: 6, density: 0.1, movers: 1, time_limit: 2}}\n"
+    "  - generate: {count: 3, first_seed: 7, params: {length: 18, width: 6, density: 0.1, movers: 1, time_limit: 2}}\n"
     "seeds: [1, 2]\n";
 
 TEST(SweepFaults, AThrowingPlannerFailsItsEpisodeOnlyAndTheSweepFinishes) {

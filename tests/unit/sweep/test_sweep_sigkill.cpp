@@ -68,14 +68,14 @@ std::vector<std::string> comparable(const std::string& db_path) {
 
 TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
   test::TempDir dir;
-  // Tracker on tiny generated corridors: 12 scenes x 2 grid points x 4 seeds = 96 episodes.
+  // Tracker on tiny generated corridors: 25 scenes x 2 grid points x 12 seeds = 600 episodes (~2-3 s).
   const std::string suite = dir.write("kill.yaml",
                                       "name: kill\n"
                                       "planners: [tracker]\n"
                                       "scenarios:\n"
-                                      "  - generate: {count: 12, first_seed: 3, params: {length: 14, width: 6, "
+                                      "  - generate: {count: 25, first_seed: 3, params: {length: 18, width: 6, "
                                       "density: 0.1, movers: 1, time_limit: 6}}\n"
-                                      "seeds: {from: 1, to: 4}\n"
+                                      "seeds: {from: 1, to: 12}\n"
                                       "grid:\n"
                                       "  planner.lookahead: [1.0, 2.0]\n");
   const fs::path log = dir.path / "log.txt";
@@ -88,7 +88,7 @@ TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
   const double full_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const std::string ref_db = dir.file("ref/kill.db");
   const auto want = comparable(ref_db);
-  ASSERT_EQ(want.size(), 96u);
+  ASSERT_EQ(want.size(), 600u);
 
   // Killed part-way: poll the database until some (not all) episodes are in, then SIGKILL.
   const std::string part_db = dir.file("part/kill.db");
@@ -104,7 +104,7 @@ TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
     } catch (const std::exception&) {
       continue;  // the database is being created
     }
-    if (seen >= 10) break;
+    if (seen >= 150) break;
   }
   ::kill(victim, SIGKILL);
   const int code = wait_for(victim);
