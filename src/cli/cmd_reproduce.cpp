@@ -5,7 +5,17 @@
 #include <iostream>
 #include <memory>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "commands.hpp"
+#include "occnav/episode/episode.hpp"
+#include "occnav/episode/result_io.hpp"
+#include "occnav/planning/registry.hpp"
+#include "occnav/render/figures.hpp"
+#include "occnav/render/snapshot.hpp"
+#include "occnav/scenario/loader.hpp"
 #include "occnav/sweep/reproduce.hpp"
 
 namespace occnav::cli {
@@ -13,6 +23,55 @@ namespace occnav::cli {
 std::function<void(const SweepProgress&)> make_progress_printer(const std::string& label);  // cmd_sweep.cpp
 
 namespace {
+
+// The paper's figures into OUT/figures: Fig. 3 (cmpc on scenarios/paper.yaml at the paper's
+// t = 8, 10, 13, 17 s) and Fig. 4 (velocity profiles of cmpc, mpc-worst and control-tree on the
+// same scenario, the moments hidden movers are first seen marked). Episodes are re-run with their
+// steps recorded (the sweeps keep metrics only); they are the same episodes, deterministic.
+void write_paper_figures(const std::string& out_dir) {
+  const Scenario scenario = load_scenario_file(std::string(OCCNAV_SOURCE_DIR) + "/scenarios/paper.yaml");
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / "figures";
+  std::vector<VelocitySeries> series;
+  std::vector<double> events;
+  for (const char* name : {"cmpc", "mpc-worst", "control-tree"}) {
+    bool registered = false;
+    for (const auto& p : planner_registry()) registered = registered || p.name == name;
+    if (!registered) continue;
+    EpisodeOptions eo;
+    eo.planner = name;
+    eo.record_steps = true;
+    const EpisodeResult r = run_episode(scenario, eo);
+    if (series.empty()) {
+      SnapshotOptions so;
+      so.times = {8.0, 10.0, 13.0, 17.0};
+      so.out_dir = (dir / ("fig3-" + std::string(name))).string();
+      so.render.follow_extent = 16.0;
+      for (const SnapshotFile& f : render_snapshots(scenario, r.record, so))
+        std::cerr << "reproduce: " << f.path << " (" << f.reason << ")\n";
+      events = hidden_mover_appearances(scenario, r.record);
+    }
+    series.push_back({find_planner(name).paper_name, r.record.trace});
+  }
+  VelocityFigureOptions fo;
+  fo.png_path = (dir / "fig4-velocity.png").string();
+  fo.vector_path = (dir / "fig4-velocity.pdf").string();
+  write_velocity_figure(series, events, fo);
+  std::cerr << "reproduce: " << fo.png_path << ", " << fo.vector_path << "\n";
+
+  // REPORT.md shows them.
+  const std::string report_path = (std::filesystem::path(out_dir) / "REPORT.md").string();
+  std::ifstream in(report_path);
+  std::stringstream report;
+  report << in.rdbuf();
+  report << "\n## Figures\n\nFig. 3 style: `cmpc` on `scenarios/paper.yaml` at the paper's snapshot times "
+            "(t = 8, 10, 13, 17 s; `figures/fig3-cmpc/`).\n\n";
+  for (const char* t : {"008.00", "010.00", "013.00", "017.00"})
+    report << "![cmpc at t = " << t << " s](figures/fig3-cmpc/snapshot_t" << t << ".png)\n";
+  report << "\nFig. 4 style: longitudinal and lateral velocity of " << series.size()
+         << " planners on the same scenario; dotted lines mark the moments hidden movers are first seen "
+            "(`figures/fig4-velocity.{png,pdf}`).\n\n![velocity profiles](figures/fig4-velocity.png)\n";
+  write_file_atomic(report_path, report.str());
+}
 
 struct ReproduceArgs {
   bool quick = false, force = false, resume = false, quiet = false;
@@ -49,6 +108,11 @@ Command make_reproduce_command() {
                 std::cout << "missing planners (not registered, left out):";
                 for (const auto& p : r.missing_planners) std::cout << " " << p;
                 std::cout << "\n";
+              }
+              try {
+                write_paper_figures(o.out_dir);
+              } catch (const RenderUnavailable& e) {
+                std::cerr << "reproduce: figures skipped: " << e.what() << "\n";
               }
               std::printf("%zu episodes (%zu failed) in %.1f s; report: %s\n", r.episodes, r.failed, r.elapsed_s,
                           r.report_path.c_str());

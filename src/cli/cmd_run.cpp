@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/planning/registry.hpp"
+#include "occnav/render/snapshot.hpp"
 #include "occnav/scenario/loader.hpp"
 
 namespace occnav::cli {
@@ -25,6 +26,7 @@ struct RunOptions {
   std::string out;
   bool force = false;
   double wall_clock_limit = 0.0;
+  std::string snapshots;  // "8,10,13,17" (times, s) or "events"; "" for none
 };
 
 int run(const RunOptions& o) {
@@ -42,6 +44,15 @@ int run(const RunOptions& o) {
   const std::uint64_t seed = eo.seed.value_or(scenario.seed);
   const std::string out = o.out.empty() ? "out/" + name + "-" + eo.planner + "-" + std::to_string(seed) : o.out;
   check_output_dir(out, o.force);
+  // Snapshot request, checked before the run (renderer availability too, so nothing is half done).
+  SnapshotOptions snap;
+  if (!o.snapshots.empty()) {
+    if (o.snapshots == "events") snap.events = true;
+    else snap.times = parse_time_list(o.snapshots);
+#ifndef OCCNAV_HAVE_OSMESA
+    throw RenderUnavailable("--snapshots: rendering unavailable (built without OSMesa)");
+#endif
+  }
 
   // Run, then write the three files (each atomically).
   const EpisodeResult result = run_episode(scenario, eo);
@@ -52,6 +63,12 @@ int run(const RunOptions& o) {
   write_file_atomic((dir / "result.json").string(), result_to_json(result, scenario).dump(2) + "\n");
   write_file_atomic((dir / "trace.csv").string(), trace_to_csv(result.record));
   write_file_atomic((dir / "steps.json").string(), steps_to_json(result.record).dump() + "\n");
+  if (!o.snapshots.empty()) {
+    // Drawn from the recorded steps after the run, so snapshots never change the episode.
+    snap.out_dir = (dir / "snapshots").string();
+    for (const SnapshotFile& f : render_snapshots(scenario, result.record, snap))
+      std::cerr << "snapshot " << f.path << " (" << f.reason << ")\n";
+  }
   std::cout << summary_line(result) << " -> " << out << "\n";
   return 0;
 }
@@ -72,6 +89,8 @@ Command make_run_command() {
             sub->add_option("--wall-clock-limit", o->wall_clock_limit,
                             "Stop the episode with an error status after this many seconds (0: none)")
                 ->check(CLI::NonNegativeNumber);
+            sub->add_option("--snapshots", o->snapshots,
+                            "Also write PNG snapshots into DIR/snapshots: times in s (8,10,13,17) or 'events'");
             return [o] { return run(*o); };
           }};
 }
