@@ -41,10 +41,6 @@ const Interval& metric_of(const TableRow& r, const std::string& metric) {
   return metric == "lat_vel_range" ? r.lat_vel_range : metric == "peak_lat_acc" ? r.peak_lat_acc : r.solve_ms_mean;
 }
 
-std::string metric_name(const std::string& metric) {
-  return metric == "lat_vel_range" ? "lateral velocity variance (lat_vel_range)" : "peak lateral acceleration (peak_lat_acc)";
-}
-
 // "We measure …": reduction of `metric` from `base` to `ours` (percent of base).
 std::string reduction_sentence(const Table* t, const std::string& base_planner, const std::string& metric,
                                double paper_pct, const std::string& claim, const std::string& scope) {

@@ -6,6 +6,7 @@
 // second (more under sanitizers).
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include "occnav_process.hpp"
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -53,13 +54,6 @@ struct Outcome {
   std::string text;          // stdout and stderr
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class BadInputCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -75,37 +69,9 @@ class BadInputCli : public ::testing::Test {
 
   // Runs the binary with an argument vector (posix_spawn, no shell), timed with steady_clock.
   Outcome run(const std::vector<std::string>& args) {
-    const fs::path out_file = dir_ / "output.txt";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<std::string> all = {OCCNAV_BINARY};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    Outcome o;
-    pid_t pid = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const int rc = posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-      ADD_FAILURE() << "posix_spawn failed: " << rc;
-      return o;
-    }
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    o.cpu_seconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-    if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-    o.text = slurp(out_file);
-    fs::remove(out_file);
-    return o;
+    const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_);
+    if (!r.spawned) ADD_FAILURE() << "posix_spawn failed for " << OCCNAV_BINARY;
+    return {r.exit_code, r.signal, r.seconds, r.cpu_seconds, r.text};
   }
 
   // The "# expect-line: N" header of a corpus file, 0 when absent (or binary).

@@ -2,6 +2,7 @@
 // not checked (they are measurements); only structure and the deterministic columns.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "occnav_process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -44,29 +45,8 @@ class BenchmarkCli : public ::testing::Test {
   }
   // Runs occnav with `args` (argument vector, no shell), capturing stdout and stderr.
   Output run(const std::vector<std::string>& args) {
-    const fs::path out_file = dir_ / ".output";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<std::string> all = {OCCNAV_BINARY};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    Output o;
-    const int rc = posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) return o;
-    int status = 0;
-    waitpid(pid, &status, 0);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::ifstream in(out_file, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    o.text = ss.str();
-    return o;
+    const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_);
+    return {r.spawned ? r.code() : -1, r.text};
   }
   fs::path dir_;
 };

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "occnav_process.hpp"
 
 extern char** environ;
 
@@ -53,29 +54,8 @@ class Cli : public ::testing::Test {
 
   // Runs occnav with `args` in dir_ (argument vector, no shell), capturing its output.
   Output run(const std::vector<std::string>& args) {
-    const fs::path out_file = dir_ / ".output";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 29))
-    posix_spawn_file_actions_addchdir_np(&actions, dir_.c_str());
-#endif
-    std::vector<std::string> all = {OCCNAV_BINARY};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    Output o;
-    if (posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ) != 0) return o;
-    posix_spawn_file_actions_destroy(&actions);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    o.text = read_file(out_file);
-    fs::remove(out_file);
-    return o;
+    const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_, /*chdir_into=*/true);
+    return {r.spawned ? r.code() : -1, r.text};
   }
 
   fs::path dir_;

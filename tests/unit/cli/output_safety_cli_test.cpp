@@ -4,6 +4,7 @@
 // `run`, `sweep --out`, `table --out` and `reproduce --out`.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include "occnav_process.hpp"
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -55,28 +56,8 @@ class OutputSafety : public ::testing::Test {
     fs::remove_all(dir_, ec);
   }
   Outcome run(const std::vector<std::string>& args) {
-    const fs::path out_file = dir_ / ".output";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<std::string> all = {OCCNAV_BINARY};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    Outcome o;
-    const int rc = posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) return o;
-    int status = 0;
-    waitpid(pid, &status, 0);
-    o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    o.text = slurp(out_file);
-    fs::remove(out_file);
-    return o;
+    const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_);
+    return {r.spawned ? r.code() : -1, r.text};
   }
   // No "*.tmp.*" file anywhere under `d`.
   static bool no_temporaries(const fs::path& d) {
