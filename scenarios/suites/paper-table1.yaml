@@ -1,17 +1,19 @@
-# The paper's Table I: every approach on the paper's scenario and on generated occluded
-# corridors. Run by `occnav reproduce` (which uses the planners registered at run time and says
+# The paper's Table I: every approach on the paper's scenario and on generated scenes of its
+# kind. Run by `occnav reproduce` (which uses the planners registered at run time and says
 # which are missing); `occnav sweep scenarios/suites/paper-table1.yaml` runs it on its own.
 name: paper-table1
 description: Table I — comparison of approaches (collision, lateral velocity range, peak lateral acceleration, solve time)
 planners: [control-tree, mpc-best, mpc-worst, cmpc0, cmpc]
 scenarios:
   - file: ../paper.yaml
-  # 100 generated scenes (reproduce --quick keeps the first 10). Parameters as in the paper:
-  # 1.5 m blocks, movers at 0.6–1.0 m/s triggered at 2 m, hidden behind blocks from the start.
+  # 100 generated scenes of the paper's kind (reproduce --quick keeps the first 10): a 36 m route
+  # past two occluder/mover pairs on alternate sides, the side opposite each occluder open for
+  # 7.5 m, other blocks at least 3.75 m from the route (include/occnav/sweep/crossing_generator.hpp).
+  # From the paper: 1.5 m blocks, movers hidden behind them from the start, 0.6–1.0 m/s, trigger 2 m.
   - generate:
-      family: corridor
+      family: crossing
       count: 100
       first_seed: 1
-      params: {length: 30, width: 8, density: 0.12, movers: 2, speed_min: 0.6, speed_max: 1.0, trigger: 2.0}
+      params: {length: 36, pairs: 2, speed_min: 0.6, speed_max: 1.0, trigger: 2.0, block: 1.5}
 seeds: [1]
 wall_clock_limit: 300   # s per episode

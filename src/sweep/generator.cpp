@@ -8,49 +8,16 @@
 
 #include "occnav/core/rng.hpp"
 #include "occnav/scenario/loader.hpp"
+#include "generator_parts.hpp"
 
 namespace occnav {
 
 namespace {
 
+using namespace generator_parts;
+
 constexpr int kMaxSceneAttempts = 400;   // whole-scene retries before giving up
 constexpr int kMaxBlockAttempts = 60;    // placement tries per block
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-double parse_number(const std::string& key, const std::string& text, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
-    throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not a finite number");
-  return v;
-}
-
-void check_range(const std::string& key, double v, double lo, double hi, const std::string& where) {
-  if (!(v >= lo && v <= hi))
-    throw InputError(where + ": generator parameter '" + key + "': value " + fmt(v) + " out of range [" +
-                     fmt(lo) + ", " + fmt(hi) + "]");
-}
-
-// True when `box` keeps at least `gap` from every box in `others`.
-bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap) {
-  for (const auto& o : others)
-    if (box_distance(box, o.box) < gap) return false;
-  return true;
-}
-
-ObstacleSpec make_block(const std::string& name, Vec2 c, double edge, std::size_t index) {
-  ObstacleSpec o;
-  o.name = name;
-  o.box = OrientedBox{c, {edge, edge}, 0.0};
-  o.where.file = "<generated>";
-  o.where.key_path = "obstacles[" + std::to_string(index) + "]";
-  return o;
-}
 
 // One placement attempt; false when this attempt's random draws do not give a valid scene.
 bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
@@ -76,8 +43,8 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
       if (norm(ray) <= back + p.start_clear) continue;
       const Vec2 c_o = c_m - ray * (back / norm(ray));
       if (c_o.x < x_lo || std::abs(c_o.y) > y_lim) continue;
-      ObstacleSpec occluder = make_block("", c_o, p.block, 0);
-      ObstacleSpec mover = make_block("", c_m, p.block, 0);
+      ObstacleSpec occluder = make_block("", c_o, p.block);
+      ObstacleSpec mover = make_block("", c_m, p.block);
       if (box_distance(occluder.box, mover.box) < p.gap) continue;
       if (!clear_of(occluder.box, statics, p.gap) || !clear_of(occluder.box, movers, p.gap)) continue;
       if (!clear_of(mover.box, statics, p.gap) || !clear_of(mover.box, movers, p.gap)) continue;
@@ -90,19 +57,15 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
       // Its swept box must stay clear of every block placed so far (and inside the corridor).
       const double y_end = c_m.y - side * motion.travel;
       if (std::abs(y_end) > y_lim) motion.travel = std::abs(c_m.y) + y_lim;
-      const double y_stop = c_m.y - side * motion.travel;
-      OrientedBox swept{{c_m.x, 0.5 * (c_m.y + y_stop)}, {p.block, p.block + motion.travel}, 0.0};
+      mover.motion = motion;
+      const OrientedBox swept = swept_box(mover);
       if (!clear_of(swept, statics, p.gap) || box_distance(swept, occluder.box) < p.gap) continue;
       bool swept_clear = true;
       for (const auto& other : movers) {
-        const double ys = other.box.c.y + other.motion->velocity / std::abs(other.motion->velocity) *
-                                              other.motion->travel;
-        OrientedBox os{{other.box.c.x, 0.5 * (other.box.c.y + ys)},
-                       {p.block, p.block + other.motion->travel}, 0.0};
+        const OrientedBox os = swept_box(other);
         if (box_distance(os, swept) < p.gap || box_distance(os, occluder.box) < p.gap) swept_clear = false;
       }
       if (!swept_clear) continue;
-      mover.motion = motion;
       statics.push_back(occluder);
       movers.push_back(mover);
       placed = true;
@@ -115,14 +78,11 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
   const double zone_area = (x_hi - x_lo + p.block) * p.width;
   const int wanted = static_cast<int>(std::lround(p.density * zone_area / (p.block * p.block)));
   std::vector<OrientedBox> mover_sweeps;
-  for (const auto& m : movers) {
-    const double ys = m.box.c.y + (m.motion->velocity > 0 ? 1.0 : -1.0) * m.motion->travel;
-    mover_sweeps.push_back({{m.box.c.x, 0.5 * (m.box.c.y + ys)}, {p.block, p.block + m.motion->travel}, 0.0});
-  }
+  for (const auto& m : movers) mover_sweeps.push_back(swept_box(m));
   for (int b = static_cast<int>(statics.size()); b < wanted; ++b) {
     for (int k = 0; k < kMaxBlockAttempts; ++k) {
       const Vec2 c{rng.uniform(x_lo, x_hi), rng.uniform(-y_lim, y_lim)};
-      ObstacleSpec block = make_block("", c, p.block, 0);
+      ObstacleSpec block = make_block("", c, p.block);
       if (!clear_of(block.box, statics, p.gap) || !clear_of(block.box, movers, p.gap)) continue;
       bool ok = true;
       for (const auto& sw : mover_sweeps) ok = ok && box_distance(sw, block.box) >= p.gap;
@@ -132,23 +92,8 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
     }
   }
 
-  // Name the obstacles in a fixed order: blocks by x, then movers by x.
-  auto by_x = [](const ObstacleSpec& a, const ObstacleSpec& b) {
-    return a.box.c.x != b.box.c.x ? a.box.c.x < b.box.c.x : a.box.c.y < b.box.c.y;
-  };
-  std::sort(statics.begin(), statics.end(), by_x);
-  std::sort(movers.begin(), movers.end(), by_x);
-  s.obstacles.clear();
-  for (std::size_t i = 0; i < statics.size(); ++i) {
-    statics[i].name = "block-" + std::to_string(i + 1);
-    s.obstacles.push_back(statics[i]);
-  }
-  for (std::size_t i = 0; i < movers.size(); ++i) {
-    movers[i].name = "mover-" + std::to_string(i + 1);
-    s.obstacles.push_back(movers[i]);
-  }
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-    s.obstacles[i].where.key_path = "obstacles[" + std::to_string(i) + "]";
+  // Blocks by x, then movers by x.
+  assign_obstacles(s, std::move(statics), std::move(movers));
   if (p.walls) {
     for (double side : {1.0, -1.0}) {
       ObstacleSpec wall;
@@ -160,31 +105,25 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
     }
   }
 
-  // The guarantees: a passage at the start, every mover hidden from the start pose.
-  if (!passage_exists(s, 0.0, p.length, -half_w, half_w)) return false;
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-    if (s.obstacles[i].motion && !occluded_from(s, s.robot.start, static_cast<int>(i))) return false;
-  return true;
+  // The guarantees: a passage at the start, every mover hidden from the start pose, valid.
+  return scene_is_acceptable(s, 0.0, p.length, -half_w, half_w);
 }
 
 }  // namespace
 
 void CorridorParams::set(const std::string& key, const std::string& text, const std::string& where) {
   if (key == "walls") {
-    if (text == "true" || text == "1") walls = true;
-    else if (text == "false" || text == "0") walls = false;
-    else throw InputError(where + ": generator parameter 'walls': '" + text + "' is not true or false");
+    walls = parse_bool(key, text, where);
+    return;
+  }
+  if (key == "movers") {
+    movers = parse_count(key, text, 0, 50, where);
     return;
   }
   const double v = parse_number(key, text, where);
   if (key == "length") { check_range(key, v, 10.0, 500.0, where); length = v; }
   else if (key == "width") { check_range(key, v, 3.0, 50.0, where); width = v; }
   else if (key == "density") { check_range(key, v, 0.0, 0.6, where); density = v; }
-  else if (key == "movers") {
-    check_range(key, v, 0.0, 50.0, where);
-    if (v != std::floor(v)) throw InputError(where + ": generator parameter 'movers': '" + text + "' is not an integer");
-    movers = static_cast<int>(v);
-  }
   else if (key == "speed_min") { check_range(key, v, 0.0, 5.0, where); speed_min = v; }
   else if (key == "speed_max") { check_range(key, v, 0.0, 5.0, where); speed_max = v; }
   else if (key == "trigger") { check_range(key, v, 0.0, 20.0, where); trigger = v; }
@@ -212,14 +151,6 @@ void CorridorParams::validate(const std::string& where) const {
     throw InputError(where + ": generator parameters: width " + fmt(width) + " m is less than two blocks");
 }
 
-std::vector<std::pair<std::string, std::string>> CorridorParams::items() const {
-  return {{"length", fmt(length)},        {"width", fmt(width)},       {"density", fmt(density)},
-          {"movers", fmt(movers)},        {"speed_min", fmt(speed_min)}, {"speed_max", fmt(speed_max)},
-          {"trigger", fmt(trigger)},      {"block", fmt(block)},       {"start_clear", fmt(start_clear)},
-          {"goal_clear", fmt(goal_clear)}, {"gap", fmt(gap)},          {"time_limit", fmt(time_limit)},
-          {"walls", walls ? "true" : "false"}};
-}
-
 Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
   params.validate();
   Scenario s;
@@ -234,13 +165,7 @@ Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
   // Attempt k draws from its own stream, so the result depends on (params, seed) only.
   for (int attempt = 0; attempt < kMaxSceneAttempts; ++attempt) {
     Rng rng(derive_seed(seed, static_cast<std::uint64_t>(attempt)));
-    if (!try_place(params, rng, s)) continue;
-    try {
-      validate_scenario(s);
-    } catch (const InputError&) {
-      continue;
-    }
-    return s;
+    if (try_place(params, rng, s)) return s;
   }
   throw InputError("generator: no valid corridor scene for seed " + std::to_string(seed) + " after " +
                    std::to_string(kMaxSceneAttempts) +

@@ -1,4 +1,5 @@
 #include "occnav/sweep/reproduce.hpp"
+#include "occnav/sweep/scene_family.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -293,11 +294,16 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   }
   r += "\n\nThe paper's numbers come from one Gazebo scenario and are quoted from its Tables I and II. Ours come from "
        "the paper-like scenario `scenarios/paper.yaml` (one episode per row, plain values, directly comparable) and "
-       "from generated occluded corridors (`occnav generate`; means with 95% Student-t intervals, collisions with "
-       "Wilson 95% intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, DESIGN.md §4).\n\n";
+       "from generated scenes (`occnav generate --family NAME`; the suites use the `crossing` family, the paper's kind "
+       "of scene: a route past occluder/mover pairs on alternate sides with room to swing out, placement, offsets, "
+       "speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
+       "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, DESIGN.md §4).\n\n";
 
   auto family_scope = [&](const std::string& fam, std::size_t scenes) {
-    return fam == "corridor" ? std::to_string(scenes) + " generated corridor scenes" : "the scenario `" + fam + "`";
+    const auto& generated = SceneFamily::names();
+    return std::find(generated.begin(), generated.end(), fam) != generated.end()
+               ? std::to_string(scenes) + " generated `" + fam + "` scenes"
+               : "the scenario `" + fam + "`";
   };
   for (const auto& part : parts) {
     const bool t1 = part.layout == TableLayout::kComparison;

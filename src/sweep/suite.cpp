@@ -76,10 +76,7 @@ ScenarioSource read_source(const YamlValue& v, const fs::path& base) {
   g.check_keys({"family", "count", "first_seed", "seeds", "params"});
   src.kind = ScenarioSource::Kind::kGenerated;
   src.where = g.where();
-  if (auto fam = g.find("family")) {
-    src.family = fam->as_string(64);
-    if (src.family != "corridor") fam->fail("unknown generator family " + fam->text() + " (known: corridor)");
-  }
+  if (auto fam = g.find("family")) src.generator = SceneFamily::named(fam->as_string(64), fam->where().describe());
   if (auto s = g.find("seeds")) {
     if (g.find("count") || g.find("first_seed")) s->fail("give either 'seeds' or 'count'/'first_seed', not both");
     s->expect_map();
@@ -98,8 +95,8 @@ ScenarioSource read_source(const YamlValue& v, const fs::path& base) {
   }
   if (auto params = g.find("params")) {
     params->expect_map();
-    for (const auto& [key, val] : params->entries()) src.params.set(key, value_text(val), val.where().describe());
-    src.params.validate(params->where().describe());
+    for (const auto& [key, val] : params->entries()) src.generator.set(key, value_text(val), val.where().describe());
+    src.generator.validate(params->where().describe());
   }
   return src;
 }
@@ -224,12 +221,12 @@ std::vector<SweepCase> expand_suite(const Suite& suite) {
       for (std::uint64_t k = 0; k < src.count; ++k) {
         Scenario s;
         try {
-          s = generate_corridor(src.params, src.first_seed + k);
+          s = src.generator.generate(src.first_seed + k);
         } catch (const InputError& e) {
           throw InputError(src.where, e.what());
         }
         auto p = std::make_shared<Scenario>(std::move(s));
-        scenes.push_back({p, scenario_content_hash(*p), src.family});
+        scenes.push_back({p, scenario_content_hash(*p), src.generator.name()});
       }
     }
   }

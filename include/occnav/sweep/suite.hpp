@@ -9,7 +9,7 @@
 //   planners: [cmpc]
 //   scenarios:
 //     - file: ../paper.yaml
-//     - generate: {family: corridor, count: 100, first_seed: 1, params: {length: 30, movers: 2}}
+//     - generate: {family: crossing, count: 100, first_seed: 1, params: {length: 36, pairs: 2}}
 //   seeds: [1]                          # or {from: 1, to: 10}
 //   grid:
 //     planner.consensus_steps: [0, 4, 8, 20]
@@ -26,7 +26,7 @@
 
 #include "occnav/planning/params.hpp"
 #include "occnav/scenario/scenario.hpp"
-#include "occnav/sweep/generator.hpp"
+#include "occnav/sweep/scene_family.hpp"
 
 namespace occnav {
 
@@ -43,8 +43,7 @@ struct ScenarioSource {
   enum class Kind { kFile, kGenerated };
   Kind kind = Kind::kFile;
   std::string file;                 // resolved path (kFile)
-  std::string family = "corridor";  // generated family label (kGenerated)
-  CorridorParams params;            // generator parameters (kGenerated)
+  SceneFamily generator;            // family and its parameters (kGenerated)
   std::uint64_t first_seed = 1;     // generator seeds first_seed .. first_seed + count − 1
   std::uint64_t count = 0;
   SourceLocation where;
@@ -75,7 +74,7 @@ struct SweepCase {
   std::string planner;
   std::shared_ptr<const Scenario> scenario;
   std::string scenario_hash;               // content hash of the scenario (16 hex)
-  std::string family;                      // "corridor" for generated ones, else the scenario name
+  std::string family;                      // the family for generated ones ("crossing"), else the scenario name
   std::uint64_t seed = 1;
   std::vector<std::pair<std::string, std::string>> overrides;  // fixed + grid, KEY=VALUE text
   std::vector<std::pair<std::string, std::string>> grid_point; // the grid part only

@@ -1,0 +1,87 @@
+#include "generator_parts.hpp"
+
+#include <algorithm>
+
+#include "occnav/scenario/loader.hpp"
+#include "occnav/sweep/generator.hpp"
+
+namespace occnav::generator_parts {
+
+double parse_number(const std::string& key, const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
+    throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not a finite number");
+  return v;
+}
+
+void check_range(const std::string& key, double v, double lo, double hi, const std::string& where) {
+  if (!(v >= lo && v <= hi))
+    throw InputError(where + ": generator parameter '" + key + "': value " + fmt(v) + " out of range [" +
+                     fmt(lo) + ", " + fmt(hi) + "]");
+}
+
+int parse_count(const std::string& key, const std::string& text, int lo, int hi, const std::string& where) {
+  const double v = parse_number(key, text, where);
+  check_range(key, v, lo, hi, where);
+  if (v != std::floor(v)) throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not an integer");
+  return static_cast<int>(v);
+}
+
+bool parse_bool(const std::string& key, const std::string& text, const std::string& where) {
+  if (text == "true" || text == "1") return true;
+  if (text == "false" || text == "0") return false;
+  throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not true or false");
+}
+
+bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap) {
+  return std::all_of(others.begin(), others.end(), [&](const ObstacleSpec& o) { return box_distance(box, o.box) >= gap; });
+}
+
+ObstacleSpec make_block(const std::string& name, Vec2 c, double edge) {
+  ObstacleSpec o;
+  o.name = name;
+  o.box = OrientedBox{c, {edge, edge}, 0.0};
+  o.where.file = "<generated>";
+  return o;
+}
+
+OrientedBox swept_box(const ObstacleSpec& m) {
+  const double dir = m.motion->velocity > 0.0 ? 1.0 : -1.0;
+  const double y_stop = m.box.c.y + dir * m.motion->travel;
+  return OrientedBox{{m.box.c.x, 0.5 * (m.box.c.y + y_stop)}, {m.box.size.x, m.box.size.y + m.motion->travel}, 0.0};
+}
+
+void assign_obstacles(Scenario& s, std::vector<ObstacleSpec> statics, std::vector<ObstacleSpec> movers) {
+  auto by_x = [](const ObstacleSpec& a, const ObstacleSpec& b) {
+    return a.box.c.x != b.box.c.x ? a.box.c.x < b.box.c.x : a.box.c.y < b.box.c.y;
+  };
+  std::stable_sort(statics.begin(), statics.end(), by_x);
+  std::stable_sort(movers.begin(), movers.end(), by_x);
+  s.obstacles.clear();
+  int blocks = 0;
+  for (auto& o : statics) {
+    if (o.name.empty()) o.name = "block-" + std::to_string(++blocks);
+    s.obstacles.push_back(std::move(o));
+  }
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    if (movers[i].name.empty()) movers[i].name = "mover-" + std::to_string(i + 1);
+    s.obstacles.push_back(std::move(movers[i]));
+  }
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    s.obstacles[i].where.key_path = "obstacles[" + std::to_string(i) + "]";
+}
+
+bool scene_is_acceptable(const Scenario& s, double x0, double x1, double y0, double y1) {
+  if (!passage_exists(s, x0, x1, y0, y1)) return false;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+    if (s.obstacles[i].motion && !occluded_from(s, s.robot.start, static_cast<int>(i))) return false;
+  try {
+    validate_scenario(s);
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace occnav::generator_parts

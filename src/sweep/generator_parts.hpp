@@ -1,0 +1,47 @@
+// Pieces the scene generators share (internal to the sweep layer): parameter parsing with
+// messages that name where a value came from, block construction, spacing tests, and the
+// checks every generated scene must pass before it is returned.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "occnav/core/error.hpp"
+#include "occnav/scenario/scenario.hpp"
+
+namespace occnav::generator_parts {
+
+inline std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// A finite number from `text`, or an InputError naming `where` and the key.
+double parse_number(const std::string& key, const std::string& text, const std::string& where);
+// `v` in [lo, hi], or an InputError naming `where`, the key and the value.
+void check_range(const std::string& key, double v, double lo, double hi, const std::string& where);
+// A whole number in [lo, hi] (e.g. a count), or an InputError.
+int parse_count(const std::string& key, const std::string& text, int lo, int hi, const std::string& where);
+// "true"/"1" or "false"/"0", or an InputError.
+bool parse_bool(const std::string& key, const std::string& text, const std::string& where);
+
+// True when `box` keeps at least `gap` from every box in `others`.
+bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap);
+// An axis-aligned square block of edge `edge` centred at `c`.
+ObstacleSpec make_block(const std::string& name, Vec2 c, double edge);
+// The box a lateral mover sweeps from its start to where it stops.
+OrientedBox swept_box(const ObstacleSpec& mover);
+
+// Puts `statics` then `movers` into s.obstacles, sorted by x (then y) within each group and
+// named "<static_prefix>-k" / "<mover_prefix>-k" unless already named, with key paths set.
+void assign_obstacles(Scenario& s, std::vector<ObstacleSpec> statics, std::vector<ObstacleSpec> movers);
+
+// The guarantees of every generated scene: a collision-free passage for the robot exists from
+// start to goal at the start inside [x0,x1]×[y0,y1], every mover is hidden from the start pose
+// (Assumption 1), and validate_scenario passes.
+bool scene_is_acceptable(const Scenario& s, double x0, double x1, double y0, double y1);
+
+}  // namespace occnav::generator_parts
