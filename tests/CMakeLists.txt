@@ -12,7 +12,13 @@ function(occnav_unit_tests layer lib)
   target_link_libraries(test_${layer} PRIVATE ${lib} GTest::gtest_main GTest::gmock occnav_warnings ${ARGN})
   target_compile_definitions(test_${layer} PRIVATE OCCNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              OCCNAV_BINARY="$<TARGET_FILE:occnav>")
-  gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  if(OCCNAV_SANITIZE)
+    # Third-party leaks only (tests/sanitizers/lsan.supp says which and why).
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0")
+  else()
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  endif()
 endfunction()
 
 occnav_unit_tests(core occnav_planning)

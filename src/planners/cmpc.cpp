@@ -54,6 +54,8 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"rho_risk", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of G_risk (paper: 1; see README, solver scaling)"},
       {"rho_kin", K::kNumber, 1000.0, "", 1e-6, big, {}, "penalty of H_kin (paper: 1; see README, solver scaling)"},
       {"rho_cons", K::kNumber, 1.0, "", 1e-6, big, {}, "proximal penalty of the consensus constraint"},
+      {"rho_cons_growth", K::kNumber, 1.02, "", 1.0, 10.0, {},
+       "factor on rho_cons per ADMM iteration (paper: 1, fixed; see README, solver scaling)"},
       {"rho_input", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the input limits"},
       // Termination, eqs. (ALMdualtol)–(ADMMdualtol).
       {"tol_alm_dual", K::kNumber, 0.15, "", 1e-9, big, {}, "epsilon_dual on ||grad L_z|| (paper: 0.15)"},
@@ -127,6 +129,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
   o.inner.max_newton_steps = p.integer("newton_steps");
   o.inner.grad_tol = o.eps_dual;
   o.schedule = solver::ConsensusSchedule::paper(p.number("rho_cons"));
+  o.schedule.rho_growth = p.number("rho_cons_growth");
 
   GuidanceParams gp;
   gp.samples = p.integer("guidance_samples");

@@ -43,7 +43,7 @@
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
 #include "occnav/sim/world.hpp"
-#include "occnav/sweep/generator.hpp"
+#include "occnav/sweep/scene_family.hpp"
 
 namespace {
 
@@ -244,6 +244,9 @@ struct Args {
   double gap_floor = 1.0;
   int repeats = 1;
   bool quiet = false;
+  std::string family = "corridor";  // generated scenes: corridor or crossing
+  int max_iterations = -1;          // occnav's ADMM iteration cap (-1: the planner's default)
+  double rho_growth = -1.0;         // ρ_cons growth per ADMM iteration (-1: the cmpc planner's default)
 };
 
 Args parse(int argc, char** argv) {
@@ -271,11 +274,15 @@ Args parse(int argc, char** argv) {
     else if (k == "--gap-floor") a.gap_floor = std::stod(need(i));
     else if (k == "--repeats") a.repeats = std::max(1, std::stoi(need(i)));
     else if (k == "--quiet") a.quiet = true;
+    else if (k == "--family") a.family = need(i);
+    else if (k == "--max-iterations") a.max_iterations = std::stoi(need(i));
+    else if (k == "--rho-growth") a.rho_growth = std::stod(need(i));
     else if (k == "--help" || k == "-h") {
       std::printf("usage: bench_ipopt_compare [--scenario FILE]... [--generated N] [--stride S] [--max-problems M]\n"
                   "         [--driver tracker|cmpc] [--diagnose N] [--ipopt-print-level L]\n"
                   "         [--problems FILE] [--save FILE] [--csv FILE] [--tol T] [--mu-strategy S] [--parallel]\n"
-                  "         [--same-tol D] [--gap-floor F] [--repeats R] [--quiet]\n");
+                  "         [--same-tol D] [--gap-floor F] [--repeats R] [--quiet] [--family corridor|crossing]\n"
+                  "         [--max-iterations N] [--rho-growth G]\n");
       std::exit(0);
     } else throw std::invalid_argument("unknown argument " + k);
   }
@@ -295,8 +302,8 @@ int run(int argc, char** argv) {
     std::vector<Scenario> scenes;
     for (const std::string& f : args.scenarios) scenes.push_back(load_scenario_file(f));
     for (int g = 0; g < args.generated; ++g) {
-      Scenario s = generate_corridor(CorridorParams{}, 1000 + g);
-      s.name = "corridor-" + std::to_string(1000 + g);
+      Scenario s = SceneFamily::named(args.family).generate(1000 + g);
+      s.name = args.family + "-" + std::to_string(1000 + g);
       scenes.push_back(std::move(s));
     }
     // Each scene gets an equal share of the budget; a scene that ends early leaves its share to
@@ -316,8 +323,11 @@ int run(int argc, char** argv) {
               args.ipopt.linear_solver.c_str(), args.parallel ? "parallel branches (TBB)" : "single thread");
 
   // ---- solve each problem with both ----
-  solver::SolverOptions occ_opt;  // paper options (the planner's defaults)
+  solver::SolverOptions occ_opt;  // the cmpc planner's defaults (paper tolerances, ρ_cons growth)
   occ_opt.parallel = args.parallel;
+  if (args.max_iterations > 0) occ_opt.max_iterations = args.max_iterations;
+  occ_opt.schedule.rho_growth = args.rho_growth > 0.0 ? args.rho_growth
+                                                      : ParamSet(find_planner("cmpc").declare()).number("rho_cons_growth");
   solver::ConsensusSolver occ(occ_opt);
   oracle::IpoptOracle ipopt(args.ipopt);
   std::vector<Row> rows(probs.size());

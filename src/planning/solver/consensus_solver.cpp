@@ -46,6 +46,7 @@ SolverOptions SolverOptions::control_tree() {
   o.inner.max_al_rounds = 10;
   o.inner.al_tol = 1e-2;
   o.inner.lm_init = 1.0;  // Levenberg–Marquardt damping from 1, as the original
+  o.penalty_check_every = 0;  // the original's fixed penalties
   return o;
 }
 
@@ -73,6 +74,7 @@ struct BranchWork {
   BlockTridiagonalFactor factor;
   BranchDuals duals;
   double lm = 1e-4;      // Levenberg–Marquardt damping, carried across iterations of one solve
+  double checked_violation = 0.0;  // max violation at the last penalty-escalation check
   BranchReport report;
 };
 
@@ -224,6 +226,7 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
     BranchWork& b = w.branch[z];
     b.report = BranchReport{};
     b.lm = o.inner.lm_init;
+    b.checked_violation = std::numeric_limits<double>::infinity();
     if (warm) {
       // Shift the previous solution (primal and duals) by `shift` stages; the new last stages repeat
       // the last input, rolled out through eq. (ctrl system detail).
@@ -248,6 +251,7 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
       if (w.warm_circles[z] != p.branches[z].n_circles())
         for (auto& row : b.duals.circle) row.fill(0.0);
       for (int k = nc; k < n; ++k) b.duals.cons[k].setZero();
+      b.duals.penalty_scale = 1.0;
     } else {
       // Cold start: constant input u_prev clamped to the limits, rolled out; all duals 0.
       b.duals.set_zero();
@@ -349,6 +353,16 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
       grads_ok = grads_ok && b.report.grad_norm <= o.eps_dual;     // eq. (ALMdualtol)
       feasible = feasible && b.report.max_violation <= o.feasibility_tol;
     }
+    // Penalty escalation for branches whose violation stagnates (see SolverOptions).
+    if (o.penalty_check_every > 0 && (it + 1) % o.penalty_check_every == 0)
+      for (int z = 0; z < nb; ++z) {
+        BranchWork& b = w.branch[z];
+        const double v = b.report.max_violation;
+        if (v > o.feasibility_tol && v > o.penalty_stagnation * b.checked_violation)
+          b.duals.penalty_scale = std::min(o.penalty_scale_max, b.duals.penalty_scale * o.penalty_growth);
+        b.checked_violation = v;
+        b.report.penalty_scale = b.duals.penalty_scale;
+      }
 
     // Stopping rule (line 10)
     if (fault_now && o.fault.kind == FaultInjection::Kind::kNoConvergence) continue;

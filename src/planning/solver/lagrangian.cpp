@@ -14,6 +14,7 @@ void BranchDuals::set_zero() {
   for (auto& row : circle) row.fill(0.0);
   for (auto& v : input) v.setZero();
   for (auto& v : cons) v.setZero();
+  penalty_scale = 1.0;
 }
 
 StageVec consensus_mask(const ProblemSpec& p) {
@@ -82,7 +83,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   const BranchSpec& br = p.branches[z];
   const CostWeights& w = p.weights;
   const double c_acc = w.w_acc / (dt * dt);
-  const double rho_kin = p.penalties.rho_kin;
+  const double rho_kin = du.penalty_scale * p.penalties.rho_kin;
   const int n_in = input_rows(p);
   if constexpr (kDerivs) {
     for (int k = 0; k < n; ++k) {
@@ -153,7 +154,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
         const Eigen::Vector2d dp = pk - ci.centre_at(k + 1, dt);
         const double g = ci.r * ci.r - dp.squaredNorm();
         if (g <= 0.0 && lam == 0.0) continue;  // inactive and no multiplier: contributes nothing
-        const double rho = j < br.n_obstacles ? p.penalties.rho_obs : p.penalties.rho_risk;
+        const double rho = du.penalty_scale * (j < br.n_obstacles ? p.penalties.rho_obs : p.penalties.rho_risk);
         const bool active = g > 0.0 || (rule == PenaltyRule::kActiveOrDual && lam > 0.0);
         L += lam * g + (active ? rho * g * g : 0.0);
         if constexpr (kDerivs) {
@@ -167,7 +168,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
 
     // Input limits (problem.hpp rows), linear inequalities with squared penalties
     {
-      const double rho = p.penalties.rho_input;
+      const double rho = du.penalty_scale * p.penalties.rho_input;
       for (int i = 0; i < n_in; ++i) {
         const LinearRow r = input_row(p, i);
         const double lam = du.input[k](i);
@@ -259,7 +260,11 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
 
 void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
   const BranchSpec& br = p.branches[branch];
-  const Penalties& rho = p.penalties;
+  Penalties rho = p.penalties;
+  rho.rho_kin *= du.penalty_scale;
+  rho.rho_obs *= du.penalty_scale;
+  rho.rho_risk *= du.penalty_scale;
+  rho.rho_input *= du.penalty_scale;
   const int n_in = input_rows(p);
   for (int k = 0; k < p.horizon; ++k) {
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;

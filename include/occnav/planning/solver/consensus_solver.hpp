@@ -124,6 +124,17 @@ struct SolverOptions {
   // the point leaves the circle; measured: the iterate diverges (‖∇L_z‖ ~ 1e11 after 300 iterations
   // on a one-circle detour). Keeping the penalty on while λ > 0 bounds L_z (λg + ρg² ≥ −λ²/4ρ).
   PenaltyRule penalty_rule = PenaltyRule::kActiveOrDual;
+  // ALM penalty escalation (ours; the paper keeps every ρ fixed). Every `penalty_check_every` ADMM
+  // iterations, a branch whose max violation is above feasibility_tol and has not fallen below
+  // penalty_stagnation × its value at the previous check gets all its constraint penalties
+  // multiplied by penalty_growth, up to penalty_scale_max; the scale restarts at 1 every solve.
+  // Measured on 200 recorded CMPC problems (bench_ipopt_compare): fixed penalties leave a few
+  // cold solves at a violation of 0.03–0.09 after 300 iterations where Ipopt finds a feasible
+  // optimum. 0 turns it off (the control-tree baseline keeps its original fixed penalties).
+  int penalty_check_every = 50;
+  double penalty_stagnation = 0.5;
+  double penalty_growth = 4.0;
+  double penalty_scale_max = 256.0;
   bool warm_start = true;        // start from the previous solution (primal and duals)
   int warm_start_shift = 1;      // steps the previous solution is shifted (1 per control step)
   bool parallel = true;          // branches in a tbb::parallel_for (caller's arena)
@@ -150,6 +161,7 @@ struct BranchReport {
   double max_violation = 0.0;      // violation.max()
   bool finite = true;
   int newton_steps = 0;            // accepted Newton steps in this solve
+  double penalty_scale = 1.0;      // final factor on the constraint penalties (escalation)
 };
 
 struct SolveReport {

@@ -29,8 +29,11 @@ struct BranchDuals {
   std::array<std::array<double, kMaxCirclesPerStep>, kMaxHorizon> circle{};
   std::array<Eigen::Matrix<double, kNumInputLimits, 1>, kMaxHorizon> input{};  // λ of input rows
   std::array<StageVec, kMaxHorizon> cons{};  // λ_cons of stage k < N_c (masked components)
+  // Factor on every constraint penalty ρ_kin, ρ_obs, ρ_risk, ρ_input of this branch: 1 unless the
+  // solver escalated it because the branch's violation stagnated (SolverOptions::penalty_*).
+  double penalty_scale = 1.0;
 
-  void set_zero();
+  void set_zero();  // multipliers to 0 and penalty_scale to 1
 };
 
 // When the squared penalty of an inequality is active.
