@@ -37,12 +37,13 @@ add_library(occnav_warnings INTERFACE)
 target_compile_options(occnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                        -Wno-missing-field-initializers)
 
-# Git commit baked in at configure time (refreshed by scripts/ on every build).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE OCCNAV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT OCCNAV_GIT_COMMIT)
-  set(OCCNAV_GIT_COMMIT "unknown")
-endif()
+# The git commit, written into a generated source on every build (cmake/write_git_commit.cmake),
+# so results name the commit the binary was built from, not the one at configure time.
+set(OCCNAV_COMMIT_SRC ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+set(OCCNAV_WRITE_COMMIT ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${OCCNAV_COMMIT_SRC}
+    -P ${CMAKE_SOURCE_DIR}/cmake/write_git_commit.cmake)
+execute_process(COMMAND ${OCCNAV_WRITE_COMMIT})
+add_custom_target(occnav_git_commit COMMAND ${OCCNAV_WRITE_COMMIT} BYPRODUCTS ${OCCNAV_COMMIT_SRC} VERBATIM)
 
 # ---- libraries, one per layer (DESIGN.md §2); occnav::core bundles them ----
 function(occnav_layer name)
@@ -64,8 +65,10 @@ function(occnav_layer name)
 endfunction()
 
 occnav_layer(occnav_base DIRS core scenario DEPS yaml-cpp)
+target_sources(occnav_base PRIVATE ${OCCNAV_COMMIT_SRC})
+add_dependencies(occnav_base occnav_git_commit)
 target_compile_definitions(occnav_base PUBLIC
-  OCCNAV_VERSION="${PROJECT_VERSION}" OCCNAV_GIT_COMMIT="${OCCNAV_GIT_COMMIT}"
+  OCCNAV_VERSION="${PROJECT_VERSION}"
   OCCNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}" OCCNAV_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   OCCNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 occnav_layer(occnav_sim DIRS sim DEPS occnav_base box2d::box2d)

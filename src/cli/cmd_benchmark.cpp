@@ -22,6 +22,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "occnav/core/build_commit.hpp"
 #include "occnav/core/error.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/planning/registry.hpp"
@@ -193,7 +194,7 @@ int run_benchmark(const BenchmarkOptions& o) {
     out["scenario"] = path;
     out["repeat"] = o.repeat;
     out["build_type"] = OCCNAV_BUILD_TYPE;
-    out["git_commit"] = OCCNAV_GIT_COMMIT;
+    out["git_commit"] = build_git_commit();
     out["hardware_threads"] = std::thread::hardware_concurrency();
     out["threads"] = o.threads;
     out["load_average_before"] = load_before;

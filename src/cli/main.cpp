@@ -4,12 +4,13 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "occnav/core/build_commit.hpp"
 #include "occnav/core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"occnav — occlusion-aware motion planning benchmark (CMPC and baselines)", "occnav"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(OCCNAV_VERSION) + " (" + OCCNAV_GIT_COMMIT + ")");
+  app.set_version_flag("--version", std::string(OCCNAV_VERSION) + " (" + occnav::build_git_commit() + ")");
   std::function<int()> action;
   for (const auto& cmd : occnav::cli::all_commands()) {
     // `add` creates the subcommand `cmd.name` on `app` and returns what running it does.

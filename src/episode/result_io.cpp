@@ -1,4 +1,5 @@
 #include "occnav/episode/result_io.hpp"
+#include "occnav/core/build_commit.hpp"
 
 #include <unistd.h>
 
@@ -139,7 +140,7 @@ Plan plan_from_json(const json& j) {
 
 json build_info() {
   return {{"occnav_version", OCCNAV_VERSION},
-          {"git_commit", OCCNAV_GIT_COMMIT},
+          {"git_commit", build_git_commit()},
           {"build_type", OCCNAV_BUILD_TYPE},
           {"compiler", OCCNAV_COMPILER},
           {"cpu_model", cpu_model()}};

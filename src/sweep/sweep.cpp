@@ -113,10 +113,12 @@ Shard Shard::parse(const std::string& text) {
 nlohmann::json sweep_manifest() {
   nlohmann::json m = build_info();
   if (m.contains("cpu_model") && !m.contains("cpu")) m["cpu"] = m["cpu_model"];
-  // Dirty flag of the source tree this binary was built from, at run time.
+  // Dirty flag of the source tree this binary was built from, at run time. The generated outputs
+  // (results/, baselines/) do not count: a run that rewrites them is not a modified source.
   bool ok = false;
-  const std::string status =
-      run_program({"git", "-C", OCCNAV_SOURCE_DIR, "status", "--porcelain", "--untracked-files=no"}, ok);
+  const std::string status = run_program({"git", "-C", OCCNAV_SOURCE_DIR, "status", "--porcelain", "--untracked-files=no",
+                                          "--", ".", ":(exclude)results", ":(exclude)baselines"},
+                                         ok);
   if (ok) m["git_dirty"] = !status.empty();
   else m["git_dirty"] = false, m["git_dirty_unknown"] = true;
   char host[256] = {0};
