@@ -42,9 +42,36 @@ const Interval& metric_of(const TableRow& r, const std::string& metric) {
   return metric == "lat_vel_range" ? r.lat_vel_range : metric == "peak_lat_acc" ? r.peak_lat_acc : r.solve_ms_mean;
 }
 
+// Paired differences base − cmpc of `metric` over the scenes both planners finished (same
+// scenario content, no grid point): the scenes are shared, so the paired interval is the honest
+// (and the sharper) test of a reduction.
+struct Paired {
+  Interval diff;
+  std::size_t n = 0;
+};
+Paired paired_difference(const std::vector<EpisodeRow>* rows, const std::string& base_planner, const std::string& metric) {
+  Paired out;
+  if (!rows) return out;
+  std::map<std::string, double> base, ours;
+  for (const auto& r : *rows) {
+    if (r.status != "ok" || r.grid_json.size() > 2) continue;
+    const double v = r.metric(metric);
+    if (!std::isfinite(v)) continue;
+    if (r.planner == base_planner) base[r.scenario_hash + "/" + std::to_string(r.seed)] = v;
+    if (r.planner == "cmpc") ours[r.scenario_hash + "/" + std::to_string(r.seed)] = v;
+  }
+  std::vector<double> d;
+  for (const auto& [key, v] : base)
+    if (auto it = ours.find(key); it != ours.end()) d.push_back(v - it->second);
+  out.n = d.size();
+  if (out.n >= 2) out.diff = mean_interval(d);
+  return out;
+}
+
 // "We measure …": reduction of `metric` from `base` to `ours` (percent of base).
-std::string reduction_sentence(const Table* t, const std::string& base_planner, const std::string& metric,
-                               double paper_pct, const std::string& claim, const std::string& scope) {
+std::string reduction_sentence(const Table* t, const std::vector<EpisodeRow>* rows, const std::string& base_planner,
+                               const std::string& metric, double paper_pct, const std::string& claim,
+                               const std::string& scope) {
   const TableRow* cmpc = row_of(t, "cmpc");
   const TableRow* base = row_of(t, base_planner);
   if (!cmpc || !base)
@@ -62,9 +89,22 @@ std::string reduction_sentence(const Table* t, const std::string& base_planner, 
                   "` and " + f2(b.estimate) + " for `cmpc`: ";
   s += pct >= 0.0 ? "a " + f1(pct) + "% reduction" : "an increase of " + f1(-pct) + "%";
   s += " (paper: " + f1(paper_pct) + "%). ";
+  const std::string size =
+      std::abs(pct - paper_pct) <= 10.0 ? " and size (within 10 points)." : ", not in size.";
+  const Paired pd = paired_difference(rows, base_planner, metric);
+  if (pd.n >= 2) {
+    // Scene by scene (paired): mean of base − cmpc with its 95% Student-t interval.
+    s += "Paired over the " + std::to_string(pd.n) + " scenes both ran, " + base_planner + " − cmpc = " +
+         f2(pd.diff.estimate) + " (95% CI " + f2(pd.diff.lo) + " to " + f2(pd.diff.hi) + "): ";
+    if (pct > 0.0 && pd.diff.lo > 0.0) s += "**Supported** in direction" + size;
+    else if (pct > 0.0) s += "**Not clearly supported**: the paired interval includes 0.";
+    else if (pd.diff.hi < 0.0) s += "**Not supported**: `cmpc` is higher, and the paired interval excludes 0.";
+    else s += "**Not supported**.";
+    return s;
+  }
   const bool overlap = a.n > 1 && b.n > 1 && !(a.lo > b.hi || b.lo > a.hi);
   if (pct > 0.0 && !overlap)
-    s += "**Supported** in direction" + std::string(std::abs(pct - paper_pct) <= 10.0 ? " and size (within 10 points)." : ", not in size.");
+    s += "**Supported** in direction" + size;
   else if (pct > 0.0)
     s += "**Not clearly supported**: the direction agrees but the 95% intervals overlap.";
   else
@@ -99,7 +139,8 @@ std::string suites_dir_of(const ReproduceOptions& o) {
 
 }  // namespace
 
-PaperClaims evaluate_claims(const Table* t1, const Table* t2, const std::string& scope) {
+PaperClaims evaluate_claims(const Table* t1, const Table* t2, const std::string& scope,
+                            const std::vector<EpisodeRow>* episodes) {
   PaperClaims c;
   // Collisions: the paper's Control-Tree and best-case MPC collide; the other three do not.
   if (t1) {
@@ -125,15 +166,15 @@ PaperClaims evaluate_claims(const Table* t1, const Table* t2, const std::string&
     else s += "**Not supported** for " + disagree + ".";
     if (!absent.empty()) s += " Not evaluated (planner missing): " + absent + ".";
     c.sentences.push_back(s);
-    c.sentences.push_back(reduction_sentence(t1, "mpc-worst", "lat_vel_range", 38.0,
+    c.sentences.push_back(reduction_sentence(t1, episodes, "mpc-worst", "lat_vel_range", 38.0,
                                              "**38% lower lateral velocity variance than single-hypothesis MPC with risk regions.**", scope));
-    c.sentences.push_back(reduction_sentence(t1, "mpc-worst", "peak_lat_acc", 51.7,
+    c.sentences.push_back(reduction_sentence(t1, episodes, "mpc-worst", "peak_lat_acc", 51.7,
                                              "**51.7% lower peak lateral acceleration than single-hypothesis MPC with risk regions.**", scope));
-    c.sentences.push_back(reduction_sentence(t1, "cmpc0", "lat_vel_range", 15.3,
+    c.sentences.push_back(reduction_sentence(t1, episodes, "cmpc0", "lat_vel_range", 15.3,
                                              "**The consensus segment reduces lateral velocity variance by 15.3% (CMPC-0 → CMPC).** "
                                              "(The paper's own tables give 2.55 → 1.88, a 26.3% reduction; 15.3% is what "
                                              "T_c = 5 s → 2 s gives, 2.22 → 1.88.)", scope));
-    c.sentences.push_back(reduction_sentence(t1, "cmpc0", "peak_lat_acc", 47.9,
+    c.sentences.push_back(reduction_sentence(t1, episodes, "cmpc0", "peak_lat_acc", 47.9,
                                              "**The consensus segment reduces peak lateral acceleration by 47.9% (CMPC-0 → CMPC).**", scope));
   }
   // T_c = 2 s best: lowest lat_vel_range and peak_lat_acc of the ablation rows.
@@ -204,6 +245,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     std::vector<std::string> families;
     std::vector<Table> tables;  // per family
     std::vector<std::string> reached;  // per family: "goal reached" counts per planner and grid point
+    std::vector<std::vector<EpisodeRow>> rows;  // per family: its episodes (for paired comparisons)
   };
   std::vector<Part> parts = {{"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, {}, {}},
                              {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, {}, {}}};
@@ -253,6 +295,10 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
         res.written.push_back(path);
       }
       part.tables.push_back(std::move(t));
+      std::vector<EpisodeRow> fam_rows;
+      for (const auto& r : rows)
+        if (r.family == fam) fam_rows.push_back(r);
+      part.rows.push_back(std::move(fam_rows));
       // How many episodes reached the goal: a planner that never collides because it stalls
       // (the deadlock stop, or the time limit) shows here, not in the collision column.
       std::vector<std::pair<std::string, std::pair<int, int>>> reached;
@@ -328,13 +374,14 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   for (const auto& fam : families) {
     const Table* t1 = nullptr;
     const Table* t2 = nullptr;
+    const std::vector<EpisodeRow>* e1 = nullptr;
     for (std::size_t k = 0; k < p1.families.size(); ++k)
-      if (p1.families[k] == fam) t1 = &p1.tables[k];
+      if (p1.families[k] == fam) t1 = &p1.tables[k], e1 = &p1.rows[k];
     for (std::size_t k = 0; k < p2.families.size(); ++k)
       if (p2.families[k] == fam) t2 = &p2.tables[k];
     const std::string scope = family_scope(fam, generated_count[fam]);
     r += "### On " + scope + "\n\n";
-    for (const auto& s : evaluate_claims(t1, t2, scope).sentences) r += "- " + s + "\n";
+    for (const auto& s : evaluate_claims(t1, t2, scope, e1).sentences) r += "- " + s + "\n";
     r += "\n";
   }
   r += "## How to regenerate\n\n```\nscripts/run" + std::string(o.quick ? " --quick" : "") +

@@ -37,9 +37,13 @@ struct ReproduceResult {
 ReproduceResult reproduce(const ReproduceOptions& options);
 
 // The paper's claims checked against our tables (exposed for tests): each returns one sentence.
+// With `episodes` (the Table I episodes of the same scenes), a reduction claim is judged by the
+// paired, scene-by-scene difference (mean and 95% Student-t interval); without, by whether the
+// two rows' 95% intervals overlap.
 struct PaperClaims {
   std::vector<std::string> sentences;
 };
-PaperClaims evaluate_claims(const Table* table1, const Table* table2, const std::string& scope);
+PaperClaims evaluate_claims(const Table* table1, const Table* table2, const std::string& scope,
+                            const std::vector<EpisodeRow>* episodes = nullptr);
 
 }  // namespace occnav

@@ -132,5 +132,37 @@ TEST(Table, ClaimsAreComputedFromTheTables) {
   EXPECT_THAT(c2.sentences[1], HasSubstr("**Not supported**"));
 }
 
+// Paired claims: cmpc 0.1 below mpc-worst on every one of five scenes whose values spread widely,
+// so the two rows' intervals overlap, yet the scene-by-scene difference is 0.1 with zero spread.
+// Hand values: d = 0.1 on every scene, mean 0.1, interval [0.1, 0.1].
+TEST(Table, ReductionClaimsUsePairedDifferencesWhenEpisodesAreGiven) {
+  std::vector<EpisodeRow> v;
+  const double base[5] = {1.0, 2.0, 3.0, 4.0, 5.0};
+  for (int k = 0; k < 5; ++k) {
+    for (const char* planner : {"mpc-worst", "cmpc"}) {
+      const double d = std::string(planner) == "cmpc" ? 0.1 : 0.0;
+      EpisodeRow r = row(planner, "crossing", k, false, base[k] - d, 2.0 * base[k] - d, 1.0);
+      r.scenario_hash = "scene" + std::to_string(k);
+      v.push_back(r);
+    }
+  }
+  const Table t = build_table(v, TableLayout::kComparison, {});
+  const auto unpaired = evaluate_claims(&t, nullptr, "five scenes");
+  EXPECT_THAT(unpaired.sentences[1], HasSubstr("**Not clearly supported**: the direction agrees but the 95% intervals overlap."));
+  const auto paired = evaluate_claims(&t, nullptr, "five scenes", &v);
+  EXPECT_THAT(paired.sentences[1], HasSubstr("Paired over the 5 scenes both ran, mpc-worst − cmpc = 0.10 (95% CI 0.10 to 0.10)"));
+  EXPECT_THAT(paired.sentences[1], HasSubstr("**Supported** in direction"));
+  // cmpc0 is absent: that claim cannot be evaluated, paired or not.
+  EXPECT_THAT(paired.sentences[3], HasSubstr("**Cannot be evaluated"));
+  // A scene-by-scene increase that excludes 0 is said so.
+  for (auto& r : v)
+    if (r.planner == "cmpc")
+      for (auto& [k, m] : r.metrics)
+        if (k == "lat_vel_range") m += 0.2;  // now cmpc is 0.1 above mpc-worst on every scene
+  const Table worse = build_table(v, TableLayout::kComparison, {});
+  EXPECT_THAT(evaluate_claims(&worse, nullptr, "five scenes", &v).sentences[1],
+              HasSubstr("**Not supported**: `cmpc` is higher, and the paired interval excludes 0."));
+}
+
 }  // namespace
 }  // namespace occnav
