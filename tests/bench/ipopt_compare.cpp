@@ -39,6 +39,7 @@
 #include "occnav/planners/cmpc.hpp"
 #include "occnav/planning/registry.hpp"
 #include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/planning/solver/problem_io.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
@@ -141,65 +142,19 @@ void record_episode(const Scenario& scenario, const std::string& driver_name, in
 void write_problems(const std::string& path, const std::vector<Recorded>& probs) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  f.precision(17);
-  f << "# occnav CMPC problems (tests/bench/ipopt_compare.cpp); fields in the order of write_problems\n";
-  for (const Recorded& r : probs) {
-    const solver::ProblemSpec& p = r.problem;
-    f << "problem " << r.source << ' ' << r.step << ' ' << p.horizon << ' ' << p.dt << ' ' << p.n_consensus << ' '
-      << p.consensus_on_inputs << ' ' << p.s0.transpose() << ' ' << p.u_prev.transpose() << ' ' << p.v_ref << ' '
-      << p.weights.w_acc << ' ' << p.weights.w_vel << ' ' << p.weights.w_guide << ' ' << p.penalties.rho_kin << ' '
-      << p.penalties.rho_obs << ' ' << p.penalties.rho_risk << ' ' << p.penalties.rho_input << ' ' << p.limits.v_min
-      << ' ' << p.limits.v_max << ' ' << p.limits.kappa_max << ' ' << p.limits.a_max << ' ' << p.n_branches << '\n';
-    for (int z = 0; z < p.n_branches; ++z) {
-      const solver::BranchSpec& b = p.branches[z];
-      f << "branch " << b.guidance.transpose() << ' ' << b.consensus_weight << ' ' << b.n_obstacles << ' ' << b.n_risk
-        << '\n';
-      for (int j = 0; j < b.n_circles(); ++j)
-        f << "circle " << b.circles[j].c0.transpose() << ' ' << b.circles[j].vel.transpose() << ' ' << b.circles[j].r
-          << '\n';
-    }
-  }
+  std::vector<solver::RecordedProblem> out;
+  for (const Recorded& r : probs) out.push_back({r.source, r.step, r.problem});
+  solver::write_problems(f, out);
 }
 
 std::vector<Recorded> read_problems(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
   std::vector<Recorded> out;
-  std::string word;
-  auto expect = [&](const char* w) {
-    if (!(f >> word) || word != w) throw std::runtime_error(path + ": expected '" + w + "', got '" + word + "'");
-  };
-  while (f >> std::ws && f.peek() != EOF) {
-    if (f.peek() == '#') {
-      std::getline(f, word);
-      continue;
-    }
-    expect("problem");
-    Recorded r;
-    solver::ProblemSpec& p = r.problem;
-    f >> r.source >> r.step >> p.horizon >> p.dt >> p.n_consensus >> p.consensus_on_inputs >> p.s0(0) >> p.s0(1) >>
-        p.s0(2) >> p.u_prev(0) >> p.u_prev(1) >> p.v_ref >> p.weights.w_acc >> p.weights.w_vel >> p.weights.w_guide >>
-        p.penalties.rho_kin >> p.penalties.rho_obs >> p.penalties.rho_risk >> p.penalties.rho_input >>
-        p.limits.v_min >> p.limits.v_max >> p.limits.kappa_max >> p.limits.a_max >> p.n_branches;
-    if (!f || p.n_branches < 1 || p.n_branches > solver::kMaxBranches) throw std::runtime_error(path + ": bad problem header");
-    for (int z = 0; z < p.n_branches; ++z) {
-      expect("branch");
-      solver::BranchSpec& b = p.branches[z];
-      int n_obs = 0, n_risk = 0;
-      f >> b.guidance(0) >> b.guidance(1) >> b.consensus_weight >> n_obs >> n_risk;
-      if (!f || n_obs < 0 || n_risk < 0 || n_obs + n_risk > solver::kMaxCirclesPerStep)
-        throw std::runtime_error(path + ": bad branch record");
-      for (int j = 0; j < n_obs + n_risk; ++j) {
-        expect("circle");
-        solver::MovingCircle c;
-        f >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
-        if (j < n_obs) b.add_obstacle(c);
-        else b.add_risk(c.c0, c.r);
-      }
-    }
-    if (!f) throw std::runtime_error(path + ": truncated");
-    p.validate();
-    out.push_back(std::move(r));
+  for (auto& r : solver::read_problems_file(path)) {
+    Recorded rec;
+    rec.source = r.source;
+    rec.step = r.step;
+    rec.problem = r.problem;
+    out.push_back(std::move(rec));
   }
   return out;
 }
