@@ -149,23 +149,10 @@ void CrossingParams::validate(const std::string& where) const {
 
 Scenario generate_crossing(const CrossingParams& params, std::uint64_t seed) {
   params.validate();
-  Scenario s;
-  s.name = "crossing-" + std::to_string(seed);
-  s.robot.start = Pose{{0.0, 0.0}, 0.0};
-  s.robot.goal = Vec2{params.length, 0.0};
-  s.reference_path = {s.robot.start.p, s.robot.goal};
-  s.default_obstacle_size = {params.block, params.block};
-  s.sim.time_limit = params.time_limit > 0.0 ? params.time_limit
-                                             : std::ceil(2.5 * params.length / s.robot.v_ref + 10.0);
-  s.seed = seed;
-  // Attempt k draws from its own stream, so the result depends on (params, seed) only.
-  for (int attempt = 0; attempt < kMaxSceneAttempts; ++attempt) {
-    Rng rng(derive_seed(seed, static_cast<std::uint64_t>(attempt)));
-    if (try_place(params, rng, s)) return s;
-  }
-  throw InputError("generator: no valid crossing scene for seed " + std::to_string(seed) + " after " +
-                   std::to_string(kMaxSceneAttempts) +
-                   " attempts (fewer pairs, a longer route, or occluders closer to the route)");
+  return place_with_retries(
+      route_scene("crossing", seed, {0.0, 0.0}, {params.length, 0.0}, params.block, params.time_limit, params.length),
+      kMaxSceneAttempts,
+      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s); }, "fewer pairs, a longer route, or occluders closer to the route");
 }
 
 }  // namespace occnav

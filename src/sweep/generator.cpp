@@ -153,23 +153,10 @@ void CorridorParams::validate(const std::string& where) const {
 
 Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
   params.validate();
-  Scenario s;
-  s.name = "corridor-" + std::to_string(seed);
-  s.robot.start = Pose{{1.0, 0.0}, 0.0};
-  s.robot.goal = Vec2{params.length - 1.0, 0.0};
-  s.reference_path = {s.robot.start.p, s.robot.goal};
-  s.default_obstacle_size = {params.block, params.block};
-  s.sim.time_limit = params.time_limit > 0.0 ? params.time_limit
-                                             : std::ceil(2.5 * params.length / s.robot.v_ref + 10.0);
-  s.seed = seed;
-  // Attempt k draws from its own stream, so the result depends on (params, seed) only.
-  for (int attempt = 0; attempt < kMaxSceneAttempts; ++attempt) {
-    Rng rng(derive_seed(seed, static_cast<std::uint64_t>(attempt)));
-    if (try_place(params, rng, s)) return s;
-  }
-  throw InputError("generator: no valid corridor scene for seed " + std::to_string(seed) + " after " +
-                   std::to_string(kMaxSceneAttempts) +
-                   " attempts (lower density or movers, or widen the corridor)");
+  return place_with_retries(
+      route_scene("corridor", seed, {1.0, 0.0}, {params.length - 1.0, 0.0}, params.block, params.time_limit, params.length),
+      kMaxSceneAttempts,
+      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s); }, "lower density or movers, or widen the corridor");
 }
 
 double segment_box_entry(Vec2 a, Vec2 b, const OrientedBox& box) {

@@ -84,4 +84,28 @@ bool scene_is_acceptable(const Scenario& s, double x0, double x1, double y0, dou
   return true;
 }
 
+Scenario route_scene(const std::string& family, std::uint64_t seed, Vec2 start, Vec2 goal, double block,
+                     double time_limit, double length) {
+  Scenario s;
+  s.name = family + "-" + std::to_string(seed);
+  s.robot.start = Pose{start, 0.0};
+  s.robot.goal = goal;
+  s.reference_path = {s.robot.start.p, s.robot.goal};
+  s.default_obstacle_size = {block, block};
+  s.sim.time_limit = time_limit > 0.0 ? time_limit : std::ceil(2.5 * length / s.robot.v_ref + 10.0);
+  s.seed = seed;
+  return s;
+}
+
+Scenario place_with_retries(Scenario s, int attempts, const std::function<bool(Rng&, Scenario&)>& place,
+                            const std::string& hint) {
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    Rng rng(derive_seed(s.seed, static_cast<std::uint64_t>(attempt)));
+    if (place(rng, s)) return s;
+  }
+  const std::string family = s.name.substr(0, s.name.rfind('-'));
+  throw InputError("generator: no valid " + family + " scene for seed " + std::to_string(s.seed) + " after " +
+                   std::to_string(attempts) + " attempts (" + hint + ")");
+}
+
 }  // namespace occnav::generator_parts

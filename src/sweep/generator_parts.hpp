@@ -4,11 +4,14 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/rng.hpp"
 #include "occnav/scenario/scenario.hpp"
 
 namespace occnav::generator_parts {
@@ -43,5 +46,16 @@ void assign_obstacles(Scenario& s, std::vector<ObstacleSpec> statics, std::vecto
 // start to goal at the start inside [x0,x1]×[y0,y1], every mover is hidden from the start pose
 // (Assumption 1), and validate_scenario passes.
 bool scene_is_acceptable(const Scenario& s, double x0, double x1, double y0, double y1);
+
+// A straight-route scene from `start` to `goal` (reference path between them), blocks of edge
+// `block`, time limit `time_limit` (0: 2.5 × `length` / v_ref + 10 s), named "<family>-<seed>";
+// obstacles still to place.
+Scenario route_scene(const std::string& family, std::uint64_t seed, Vec2 start, Vec2 goal, double block,
+                     double time_limit, double length);
+// Calls place(rng, scene) with attempt k's own random stream (derived from seed and k) until it
+// returns true, at most `attempts` times, so the result depends on (parameters, seed) only;
+// InputError naming the family, the seed and `hint` when every attempt fails.
+Scenario place_with_retries(Scenario scene, int attempts, const std::function<bool(Rng&, Scenario&)>& place,
+                            const std::string& hint);
 
 }  // namespace occnav::generator_parts
