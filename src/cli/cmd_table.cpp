@@ -27,7 +27,7 @@ Command make_table_command() {
             sub->add_option("db", a->db, "Results database")->required();
             sub->add_option("--layout", a->layout, "comparison (Table I) or ablation (Table II)");
             sub->add_option("--format", a->format, "md, csv, tex or json");
-            sub->add_option("--family", a->family, "Only this scenario family (e.g. corridor, or a scenario name)");
+            sub->add_option("--family", a->family, "Only this scenario family (crossing, corridor, or a scenario name)");
             sub->add_option("--scenario", a->scenario, "Only this scenario");
             sub->add_option("--out", a->out, "Write to this file instead of stdout");
             sub->add_flag("--force", a->force, "Replace an existing --out file");

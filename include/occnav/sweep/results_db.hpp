@@ -28,7 +28,7 @@ struct EpisodeRow {
   std::int64_t case_index = 0;
   std::string planner;
   std::string scenario;        // scenario name
-  std::string family;          // generated family ("corridor") or the scenario name
+  std::string family;          // generated family ("crossing", "corridor") or the scenario name
   std::string scenario_hash;
   std::uint64_t seed = 0;
   std::string params_json;     // resolved planner parameters, {"key": value, ...} in declaration order
