@@ -103,16 +103,18 @@ Command make_reproduce_command() {
               o.log = [](const std::string& m) { std::cerr << "reproduce: " << m << "\n"; };
               if (!a->quiet) o.on_progress = make_progress_printer("reproduce");
               const ReproduceResult r = reproduce(o);
-              std::cout << r.summary_text;
-              if (!r.missing_planners.empty()) {
-                std::cout << "missing planners (not registered, left out):";
-                for (const auto& p : r.missing_planners) std::cout << " " << p;
-                std::cout << "\n";
-              }
               try {
                 write_paper_figures(o.out_dir);
               } catch (const RenderUnavailable& e) {
                 std::cerr << "reproduce: figures skipped: " << e.what() << "\n";
+              }
+              // The tables last, so a run ends with them on the terminal.
+              std::cerr.flush();
+              std::cout << "\n" << r.summary_text;
+              if (!r.missing_planners.empty()) {
+                std::cout << "missing planners (not registered, left out):";
+                for (const auto& p : r.missing_planners) std::cout << " " << p;
+                std::cout << "\n";
               }
               std::printf("%zu episodes (%zu failed) in %.1f s; report: %s\n", r.episodes, r.failed, r.elapsed_s,
                           r.report_path.c_str());
