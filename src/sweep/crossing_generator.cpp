@@ -25,7 +25,7 @@ PairRange pair_range(const CrossingParams& p) {
   return {p.start_clear + hb, p.length - p.goal_clear - hb - p.behind_max - p.block};
 }
 
-bool try_place(const CrossingParams& p, Rng& rng, Scenario& s) {
+bool try_place(const CrossingParams& p, Rng& rng, Scenario& s, PlacementBudget& budget) {
   const double hb = 0.5 * p.block, half_w = 0.5 * p.width;
   const PairRange range = pair_range(p);
   std::vector<ObstacleSpec> statics, movers;
@@ -75,7 +75,7 @@ bool try_place(const CrossingParams& p, Rng& rng, Scenario& s) {
       for (int k = 0; k < kMaxBlockAttempts; ++k) {
         const double sign = rng.uniform() < 0.5 ? 1.0 : -1.0;
         ObstacleSpec block = make_block("", {rng.uniform(x_lo, x_hi), sign * rng.uniform(y_lo, y_hi)}, p.block);
-        if (!clear_of(block.box, statics, p.gap) || !clear_of(block.box, movers, p.gap)) continue;
+        if (!clear_of(block.box, statics, p.gap, budget) || !clear_of(block.box, movers, p.gap)) continue;
         if (!std::all_of(keep_clear.begin(), keep_clear.end(),
                          [&](const OrientedBox& sw) { return box_distance(sw, block.box) >= p.gap; }))
           continue;
@@ -149,10 +149,11 @@ void CrossingParams::validate(const std::string& where) const {
 
 Scenario generate_crossing(const CrossingParams& params, std::uint64_t seed) {
   params.validate();
+  PlacementBudget budget;
   return place_with_retries(
       route_scene("crossing", seed, {0.0, 0.0}, {params.length, 0.0}, params.block, params.time_limit, params.length),
       kMaxSceneAttempts,
-      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s); }, "fewer pairs, a longer route, or occluders closer to the route");
+      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s, budget); }, "fewer pairs, a longer route, or occluders closer to the route");
 }
 
 }  // namespace occnav

@@ -20,7 +20,7 @@ constexpr int kMaxSceneAttempts = 400;   // whole-scene retries before giving up
 constexpr int kMaxBlockAttempts = 60;    // placement tries per block
 
 // One placement attempt; false when this attempt's random draws do not give a valid scene.
-bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
+bool try_place(const CorridorParams& p, Rng& rng, Scenario& s, PlacementBudget& budget) {
   const double half_w = 0.5 * p.width;
   const double hb = 0.5 * p.block;
   const double x_lo = s.robot.start.p.x + p.start_clear + hb;
@@ -83,7 +83,7 @@ bool try_place(const CorridorParams& p, Rng& rng, Scenario& s) {
     for (int k = 0; k < kMaxBlockAttempts; ++k) {
       const Vec2 c{rng.uniform(x_lo, x_hi), rng.uniform(-y_lim, y_lim)};
       ObstacleSpec block = make_block("", c, p.block);
-      if (!clear_of(block.box, statics, p.gap) || !clear_of(block.box, movers, p.gap)) continue;
+      if (!clear_of(block.box, statics, p.gap, budget) || !clear_of(block.box, movers, p.gap)) continue;
       bool ok = true;
       for (const auto& sw : mover_sweeps) ok = ok && box_distance(sw, block.box) >= p.gap;
       if (!ok) continue;
@@ -153,10 +153,11 @@ void CorridorParams::validate(const std::string& where) const {
 
 Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
   params.validate();
+  PlacementBudget budget;
   return place_with_retries(
       route_scene("corridor", seed, {1.0, 0.0}, {params.length - 1.0, 0.0}, params.block, params.time_limit, params.length),
       kMaxSceneAttempts,
-      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s); }, "lower density or movers, or widen the corridor");
+      [&](Rng& rng, Scenario& s) { return try_place(params, rng, s, budget); }, "lower density or movers, or widen the corridor");
 }
 
 double segment_box_entry(Vec2 a, Vec2 b, const OrientedBox& box) {
@@ -199,14 +200,32 @@ bool passage_exists(const Scenario& s, double x0, double x1, double y0, double y
                      " cells is empty or too large");
   auto centre = [&](int ix, int iy) { return Vec2{x0 + (ix + 0.5) * resolution, y0 + (iy + 0.5) * resolution}; };
   // Occupancy: obstacles and the corridor's edges, inflated by the robot's half-width.
+  // Each obstacle marks only the cells of its bounding box grown by `inflate`: a cell centre
+  // outside that box is farther than `inflate` from the obstacle, so the result is the same as
+  // testing every cell against every obstacle, at a cost linear in cells plus obstacle areas.
   std::vector<char> blocked(static_cast<std::size_t>(nx) * ny, 0);
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 0; iy < ny; ++iy) {
       const Vec2 c = centre(ix, iy);
-      bool b = c.y - y0 < inflate || y1 - c.y < inflate;
-      for (std::size_t k = 0; k < s.obstacles.size() && !b; ++k) b = s.obstacles[k].box.distance_to(c) < inflate;
-      blocked[static_cast<std::size_t>(ix) * ny + iy] = b;
+      blocked[static_cast<std::size_t>(ix) * ny + iy] = c.y - y0 < inflate || y1 - c.y < inflate;
     }
+  for (const auto& o : s.obstacles) {
+    const Vec2 h = o.box.half();
+    const double ex = std::abs(std::cos(o.box.yaw)) * h.x + std::abs(std::sin(o.box.yaw)) * h.y + inflate;
+    const double ey = std::abs(std::sin(o.box.yaw)) * h.x + std::abs(std::cos(o.box.yaw)) * h.y + inflate;
+    if (!std::isfinite(ex) || !std::isfinite(ey) || !std::isfinite(o.box.c.x) || !std::isfinite(o.box.c.y)) continue;
+    // Cell index of a coordinate, clamped in floating point before the conversion.
+    auto cell = [&](double v, double origin, int n) {
+      return static_cast<int>(std::clamp(std::floor((v - origin) / resolution), -1.0, static_cast<double>(n)));
+    };
+    const int ix0 = std::max(0, cell(o.box.c.x - ex, x0, nx)), ix1 = std::min(nx - 1, cell(o.box.c.x + ex, x0, nx));
+    const int iy0 = std::max(0, cell(o.box.c.y - ey, y0, ny)), iy1 = std::min(ny - 1, cell(o.box.c.y + ey, y0, ny));
+    for (int ix = ix0; ix <= ix1; ++ix)
+      for (int iy = iy0; iy <= iy1; ++iy) {
+        char& b = blocked[static_cast<std::size_t>(ix) * ny + iy];
+        if (!b && o.box.distance_to(centre(ix, iy)) < inflate) b = 1;
+      }
+  }
   auto cell_of = [&](Vec2 p, int& ix, int& iy) {
     ix = static_cast<int>(std::floor((p.x - x0) / resolution));
     iy = static_cast<int>(std::floor((p.y - y0) / resolution));

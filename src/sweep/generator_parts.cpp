@@ -34,8 +34,27 @@ bool parse_bool(const std::string& key, const std::string& text, const std::stri
   throw InputError(where + ": generator parameter '" + key + "': '" + text + "' is not true or false");
 }
 
+void PlacementBudget::spend(std::size_t n) {
+  left_ -= static_cast<long long>(n);
+  if (left_ < 0)
+    throw InputError("generator: the parameters ask for more than " + std::to_string(kDefaultTests) +
+                     " placement tests for one scene (a field this large and dense); lower the density or the size");
+}
+
+bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap, PlacementBudget& budget) {
+  budget.spend(others.size());
+  return clear_of(box, others, gap);
+}
+
 bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap) {
-  return std::all_of(others.begin(), others.end(), [&](const ObstacleSpec& o) { return box_distance(box, o.box) >= gap; });
+  // Bounding circles first: boxes whose circles are `gap` apart are clear without the exact test.
+  const double r = 0.5 * norm(box.size);
+  return std::all_of(others.begin(), others.end(), [&](const ObstacleSpec& o) {
+    const double reach = r + 0.5 * norm(o.box.size) + gap;
+    const Vec2 d = o.box.c - box.c;
+    if (d.x * d.x + d.y * d.y > reach * reach) return true;
+    return box_distance(box, o.box) >= gap;
+  });
 }
 
 ObstacleSpec make_block(const std::string& name, Vec2 c, double edge) {

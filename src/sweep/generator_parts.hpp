@@ -31,8 +31,24 @@ int parse_count(const std::string& key, const std::string& text, int lo, int hi,
 // "true"/"1" or "false"/"0", or an InputError.
 bool parse_bool(const std::string& key, const std::string& text, const std::string& where);
 
+// A bound on the work of generating one scene, over all its attempts: the number of box-to-box
+// distance tests it may make. Counting tests instead of timing keeps generation deterministic;
+// parameters that need more (a huge, dense field) get an InputError instead of a hang.
+class PlacementBudget {
+ public:
+  static constexpr long long kDefaultTests = 5'000'000;
+  explicit PlacementBudget(long long tests = kDefaultTests) : left_(tests) {}
+  // Spends n tests; InputError when the budget is exhausted.
+  void spend(std::size_t n);
+
+ private:
+  long long left_;
+};
+
 // True when `box` keeps at least `gap` from every box in `others`.
 bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap);
+// The same, charging others.size() tests to `budget`.
+bool clear_of(const OrientedBox& box, const std::vector<ObstacleSpec>& others, double gap, PlacementBudget& budget);
 // An axis-aligned square block of edge `edge` centred at `c`.
 ObstacleSpec make_block(const std::string& name, Vec2 c, double edge);
 // The box a lateral mover sweeps from its start to where it stops.
