@@ -1,4 +1,4 @@
-// `occnav reproduce [--quick] [--out DIR]`: the paper's Tables I and II from one command —
+// `occnav reproduce [--quick] [--scenes N] [--out DIR]`: the paper's Tables I and II from one command —
 // runs scenarios/suites/paper-table{1,2}.yaml on scenarios/paper.yaml and on 100 generated
 // scenes (10 with --quick), writes the tables in every format and REPORT.md into DIR.
 #include <cstdio>
@@ -75,6 +75,7 @@ void write_paper_figures(const std::string& out_dir) {
 
 struct ReproduceArgs {
   bool quick = false, force = false, resume = false, quiet = false;
+  std::uint64_t scenes = 0;
   std::string out = "results", suites;
   int jobs = 0;
 };
@@ -86,6 +87,8 @@ Command make_reproduce_command() {
             auto a = std::make_shared<ReproduceArgs>();
             CLI::App* sub = app.add_subcommand("reproduce", "Reproduce the paper's Tables I and II into results/");
             sub->add_flag("--quick", a->quick, "10 generated scenes instead of 100");
+            sub->add_option("--scenes", a->scenes, "Generated scenes per suite (overrides --quick's 10)")
+                ->check(CLI::Range(1, 100000));
             sub->add_option("--out", a->out, "Output folder (default results)");
             sub->add_option("--suites", a->suites, "Folder with paper-table1.yaml and paper-table2.yaml");
             sub->add_option("--jobs,-j", a->jobs, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
@@ -95,6 +98,7 @@ Command make_reproduce_command() {
             return [a] {
               ReproduceOptions o;
               o.quick = a->quick;
+              o.scenes = a->scenes;
               o.out_dir = a->out;
               o.suites_dir = a->suites;
               o.jobs = a->jobs;

@@ -261,7 +261,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       log(part.file + ": no registered planner; skipped");
       continue;
     }
-    if (o.quick) limit_generated(suite, 10);
+    if (o.scenes > 0) limit_generated(suite, o.scenes);
+    else if (o.quick) limit_generated(suite, 10);
     const auto cases = expand_suite(suite);
     for (const auto& c : cases)
       if (std::find(part.families.begin(), part.families.end(), c.family) == part.families.end())
@@ -323,7 +324,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   // REPORT.md.
   const nlohmann::json m = sweep_manifest();
   std::string r = "# Reproduction of the paper's Tables I and II\n\n";
-  r += "Written by `occnav reproduce" + std::string(o.quick ? " --quick" : "") + "` on " + utc_now() + " — occnav " +
+  const std::string flags = std::string(o.quick ? " --quick" : "") + (o.scenes > 0 ? " --scenes " + std::to_string(o.scenes) : "");
+  r += "Written by `occnav reproduce" + flags + "` on " + utc_now() + " — occnav " +
        m.value("occnav_version", "?") + ", commit " + m.value("git_commit", "?") +
        (m.value("git_dirty", false) ? " (working tree modified)" : "") + ", " + m.value("build_type", "?") + " build, " +
        m.value("compiler", "?") + ", CPU " + m.value("cpu", m.value("cpu_model", "?")) + ". ";
@@ -384,8 +386,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     for (const auto& s : evaluate_claims(t1, t2, scope, e1).sentences) r += "- " + s + "\n";
     r += "\n";
   }
-  r += "## How to regenerate\n\n```\nscripts/run" + std::string(o.quick ? " --quick" : "") +
-       "            # or: occnav reproduce" + (o.quick ? " --quick" : "") + " --out " + o.out_dir +
+  r += "## How to regenerate\n\n```\nscripts/run" + flags + "            # or: occnav reproduce" + flags + " --out " +
+       o.out_dir +
        "\n```\n\nResults databases (SQLite) are in `" + o.out_dir + "/sweeps/`; `occnav table DB --layout comparison "
        "--format tex` reprints any table.\n";
   res.report_path = (fs::path(o.out_dir) / "REPORT.md").string();

@@ -4,6 +4,7 @@
 // whether our run supports it, every number computed from the results).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@ namespace occnav {
 
 struct ReproduceOptions {
   bool quick = false;              // 10 generated scenes instead of 100
+  std::uint64_t scenes = 0;        // generated scenes per suite source when > 0 (overrides quick)
   std::string out_dir = "results";
   std::string suites_dir;          // "" : scenarios/suites here, else in the source tree
   int jobs = 0;

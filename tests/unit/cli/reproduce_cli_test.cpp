@@ -1,6 +1,7 @@
-// `occnav reproduce --quick` end to end (the small version of the main job, 99 episodes): every
-// table in every format, both databases with every episode finished, REPORT.md with both tables
-// and the claims judged on the generated scenes, and the terminal output ending with the tables.
+// `occnav reproduce` end to end on 2 generated scenes (`--quick --scenes 2`, 27 episodes, so the
+// sanitizer build runs it too): every table in every format, both databases with every episode
+// finished, REPORT.md with both tables and the claims judged (paired) on the generated scenes,
+// and the terminal output ending with the tables.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -23,12 +24,12 @@ std::string read_all(const fs::path& p) {
   return ss.str();
 }
 
-TEST(ReproduceCli, QuickRunWritesEveryTableAndTheReport) {
+TEST(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
   const fs::path dir = fs::temp_directory_path() / ("occnav-reproduce-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path out = dir / "results";
-  const auto r = testing::run_occnav({"reproduce", "--quick", "--out", out.string(), "--quiet"}, dir);
+  const auto r = testing::run_occnav({"reproduce", "--quick", "--scenes", "2", "--out", out.string(), "--quiet"}, dir);
   ASSERT_EQ(r.code(), 0) << r.text;
 
   for (const char* table : {"table1-paper", "table1-crossing", "table2-paper", "table2-crossing"})
@@ -37,24 +38,24 @@ TEST(ReproduceCli, QuickRunWritesEveryTableAndTheReport) {
   EXPECT_TRUE(fs::is_regular_file(out / "sweeps" / "table1-quick.db"));
   EXPECT_TRUE(fs::is_regular_file(out / "sweeps" / "table2-quick.db"));
 
-  // Table I on the generated scenes: the five planners, 10 episodes each (10 scenes × 1 seed).
+  // Table I on the generated scenes: the five planners, 2 episodes each (2 scenes × 1 seed).
   const auto t1 = nlohmann::json::parse(read_all(out / "table1-crossing.json"));
   ASSERT_TRUE(t1.contains("rows")) << t1.dump();
   ASSERT_EQ(t1["rows"].size(), 5u);
-  for (const auto& row : t1["rows"]) EXPECT_EQ(row["episodes"].get<int>(), 10) << row.dump();
+  for (const auto& row : t1["rows"]) EXPECT_EQ(row["episodes"].get<int>(), 2) << row.dump();
   // Table II: the four consensus lengths.
   const auto t2 = nlohmann::json::parse(read_all(out / "table2-crossing.json"));
   ASSERT_EQ(t2["rows"].size(), 4u);
 
-  // 5 planners × 11 scenes + 4 lengths × 11 scenes = 99 episodes, none failed.
-  EXPECT_NE(r.text.find("99 episodes (0 failed)"), std::string::npos) << r.text;
+  // 5 planners × 3 scenes + 4 lengths × 3 scenes = 27 episodes, none failed.
+  EXPECT_NE(r.text.find("27 episodes (0 failed)"), std::string::npos) << r.text;
   const std::string report = read_all(out / "REPORT.md");
   for (const char* part : {"## Table I — comparison of approaches", "## Table II — consensus segment length",
-                           "### On the scenario `paper`", "### On 10 generated `crossing` scenes",
-                           "Paired over the 10 scenes both ran", "**T_c = 2 s is best**"})
+                           "### On the scenario `paper`", "### On 2 generated `crossing` scenes",
+                           "Paired over the 2 scenes both ran", "reproduce --quick --scenes 2", "**T_c = 2 s is best**"})
     EXPECT_NE(report.find(part), std::string::npos) << part;
   // The tables come last on the terminal, after the figure lines.
-  const auto tables = r.text.rfind("Table II — 10 generated `crossing` scenes");
+  const auto tables = r.text.rfind("Table II — 2 generated `crossing` scenes");
   ASSERT_NE(tables, std::string::npos) << r.text;
   const auto figures = r.text.find("fig4-velocity");
   if (figures != std::string::npos) EXPECT_GT(tables, figures);
