@@ -18,7 +18,8 @@ option(OCCNAV_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # Determinism: no fused multiply-add contraction, so results do not depend on code generation.
 add_compile_options(-ffp-contract=off)
 if(OCCNAV_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: the sanitizers' own recommendation; unoptimised Eigen code is ~100x slower than this.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
