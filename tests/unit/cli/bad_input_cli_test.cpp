@@ -54,18 +54,9 @@ struct Outcome {
   std::string text;          // stdout and stderr
 };
 
-class BadInputCli : public ::testing::Test {
+class BadInputCli : public occnav::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("occnav-badcli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  BadInputCli() : TempDirTest("badcli") {}
 
   // Runs the binary with an argument vector (posix_spawn, no shell), timed with steady_clock.
   Outcome run(const std::vector<std::string>& args) {
@@ -123,7 +114,6 @@ class BadInputCli : public ::testing::Test {
     return files;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(BadInputCli, EveryBadScenarioIsRejectedByValidateAndRun) {

@@ -31,24 +31,14 @@ struct Output {
   std::string text;  // stdout and stderr together
 };
 
-class BenchmarkCli : public ::testing::Test {
+class BenchmarkCli : public occnav::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("occnav-bench-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  BenchmarkCli() : TempDirTest("bench-cli") {}
   // Runs occnav with `args` (argument vector, no shell), capturing stdout and stderr.
   Output run(const std::vector<std::string>& args) {
     const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_);
     return {r.spawned ? r.code() : -1, r.text};
   }
-  fs::path dir_;
 };
 
 TEST_F(BenchmarkCli, PrintsATableAndWritesJson) {

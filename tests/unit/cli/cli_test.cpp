@@ -39,18 +39,9 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
-class Cli : public ::testing::Test {
+class Cli : public occnav::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("occnav-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  Cli() : TempDirTest("cli") {}
 
   // Runs occnav with `args` in dir_ (argument vector, no shell), capturing its output.
   Output run(const std::vector<std::string>& args) {
@@ -58,7 +49,6 @@ class Cli : public ::testing::Test {
     return {r.spawned ? r.code() : -1, r.text};
   }
 
-  fs::path dir_;
 };
 
 TEST_F(Cli, HelpListsTheSubcommands) {

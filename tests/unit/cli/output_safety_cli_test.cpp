@@ -43,18 +43,9 @@ struct Outcome {
   std::string text;
 };
 
-class OutputSafety : public ::testing::Test {
+class OutputSafety : public occnav::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("occnav-outsafe-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  OutputSafety() : TempDirTest("outsafe") {}
   Outcome run(const std::vector<std::string>& args) {
     const occnav::testing::ProcessResult r = occnav::testing::run_occnav(args, dir_);
     return {r.spawned ? r.code() : -1, r.text};
@@ -71,7 +62,6 @@ class OutputSafety : public ::testing::Test {
     spit(p, "name: tiny\nplanners: [tracker]\nscenarios:\n  - file: " + kCorridor + "\nseeds: " + seeds + "\n");
     return p;
   }
-  fs::path dir_;
 };
 
 TEST_F(OutputSafety, RunRefusesANonEmptyFolderAndReplacesFilesAtomicallyWithForce) {

@@ -3,7 +3,6 @@
 // finished, REPORT.md with both tables and the claims judged (paired) on the generated scenes,
 // and the terminal output ending with the tables.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,12 +23,14 @@ std::string read_all(const fs::path& p) {
   return ss.str();
 }
 
-TEST(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
-  const fs::path dir = fs::temp_directory_path() / ("occnav-reproduce-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path out = dir / "results";
-  const auto r = testing::run_occnav({"reproduce", "--quick", "--scenes", "2", "--out", out.string(), "--quiet"}, dir);
+class ReproduceCli : public testing::TempDirTest {
+ protected:
+  ReproduceCli() : TempDirTest("reproduce") {}
+};
+
+TEST_F(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
+  const fs::path out = dir_ / "results";
+  const auto r = testing::run_occnav({"reproduce", "--quick", "--scenes", "2", "--out", out.string(), "--quiet"}, dir_);
   ASSERT_EQ(r.code(), 0) << r.text;
 
   for (const char* table : {"table1-paper", "table1-crossing", "table2-paper", "table2-crossing"})
@@ -58,8 +59,9 @@ TEST(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
   const auto tables = r.text.rfind("Table II — 2 generated `crossing` scenes");
   ASSERT_NE(tables, std::string::npos) << r.text;
   const auto figures = r.text.find("fig4-velocity");
-  if (figures != std::string::npos) EXPECT_GT(tables, figures);
-  fs::remove_all(dir);
+  if (figures != std::string::npos) {
+    EXPECT_GT(tables, figures);
+  }
 }
 
 }  // namespace
