@@ -4,15 +4,34 @@
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include <algorithm>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "occnav/scenario/loader.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "occnav/sweep/hash.hpp"
+#include "occnav/sweep/results_db.hpp"
 #include "occnav/sweep/sweep.hpp"
 
 namespace occnav::test {
+
+// A database's episode rows without the timing columns (wall_s, started_at, finished_at,
+// solve/plan times), one text per row, sorted: equal for runs that differ only in measured times.
+inline std::vector<std::string> comparable_rows(const std::string& db_path) {
+  std::vector<std::string> out;
+  for (const auto& r : ResultsDb::open_existing(db_path).episodes()) {
+    std::string s = r.case_id + "|" + std::to_string(r.case_index) + "|" + r.planner + "|" + r.scenario + "|" +
+                    r.family + "|" + r.scenario_hash + "|" + std::to_string(r.seed) + "|" + r.params_json + "|" +
+                    r.grid_json + "|" + r.status + "|" + r.error;
+    for (const auto& [k, v] : r.metrics)
+      if (!is_timing_metric(k)) s += "|" + k + "=" + std::to_string(v);
+    out.push_back(s);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 // A fresh folder under the system temp dir, removed by the destructor.
 struct TempDir {

@@ -15,19 +15,6 @@ namespace {
 using ::testing::HasSubstr;
 using test::TempDir;
 
-// The rows without timing columns, as comparable text.
-std::vector<std::string> comparable(const std::string& db_path) {
-  std::vector<std::string> out;
-  for (const auto& r : ResultsDb::open_existing(db_path).episodes()) {
-    std::string s = r.case_id + "|" + std::to_string(r.case_index) + "|" + r.planner + "|" + r.scenario + "|" +
-                    r.family + "|" + r.scenario_hash + "|" + std::to_string(r.seed) + "|" + r.params_json + "|" +
-                    r.grid_json + "|" + r.status + "|" + r.error;
-    for (const auto& [k, v] : r.metrics)
-      if (!is_timing_metric(k)) s += "|" + k + "=" + std::to_string(v);
-    out.push_back(s);
-  }
-  return out;
-}
 
 struct Fixture : ::testing::Test {
   TempDir dir;
@@ -55,7 +42,7 @@ TEST_F(Fixture, ResumeAfterInterruptionGivesTheSameDatabase) {
   const SweepSummary b2 = run_sweep(suite, cases, part, fake());
   EXPECT_EQ(b2.skipped, 5u);
   EXPECT_EQ(b2.ran, cases.size() - 5);
-  EXPECT_EQ(comparable(full), comparable(part));
+  EXPECT_EQ(test::comparable_rows(full), test::comparable_rows(part));
   // A third run has nothing to do.
   EXPECT_EQ(run_sweep(suite, cases, part, fake()).ran, 0u);
   EXPECT_EQ(ResultsDb::open_existing(part).experiments().size(), 3u);
@@ -77,7 +64,7 @@ TEST_F(Fixture, MergedShardsEqualAnUnshardedRun) {
   EXPECT_EQ(total, cases.size());
   const std::string merged = dir.file("merged.db");
   EXPECT_EQ(merge_databases(merged, shards, false), cases.size());
-  EXPECT_EQ(comparable(full), comparable(merged));
+  EXPECT_EQ(test::comparable_rows(full), test::comparable_rows(merged));
   EXPECT_EQ(ResultsDb::open_existing(merged).suite_hash(), suite_hash(cases));
   // An existing output is not replaced without force.
   EXPECT_THROW(merge_databases(merged, shards, false), InputError);
@@ -152,7 +139,7 @@ TEST_F(Fixture, RealEpisodesWithTheTracker) {
   // Deterministic: the same again, with one thread.
   o.jobs = 1;
   run_sweep(one, c, dir.file("real1.db"), o);
-  EXPECT_EQ(comparable(db), comparable(dir.file("real1.db")));
+  EXPECT_EQ(test::comparable_rows(db), test::comparable_rows(dir.file("real1.db")));
 }
 
 TEST_F(Fixture, CheckPassesOnEqualAndFailsOnWorse) {

@@ -51,20 +51,6 @@ int wait_for(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Rows without timing columns (wall_s, started_at, finished_at, solve/plan times), by case id.
-std::vector<std::string> comparable(const std::string& db_path) {
-  std::vector<std::string> out;
-  for (const auto& r : ResultsDb::open_existing(db_path).episodes()) {
-    std::string s = r.case_id + "|" + std::to_string(r.case_index) + "|" + r.planner + "|" + r.scenario + "|" +
-                    r.family + "|" + r.scenario_hash + "|" + std::to_string(r.seed) + "|" + r.params_json + "|" +
-                    r.grid_json + "|" + r.status + "|" + r.error;
-    for (const auto& [k, v] : r.metrics)
-      if (!is_timing_metric(k)) s += "|" + k + "=" + std::to_string(v);
-    out.push_back(s);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
   test::TempDir dir;
@@ -87,7 +73,7 @@ TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
   ASSERT_EQ(wait_for(ref), 0);
   const double full_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const std::string ref_db = dir.file("ref/kill.db");
-  const auto want = comparable(ref_db);
+  const auto want = test::comparable_rows(ref_db);
   ASSERT_EQ(want.size(), 600u);
 
   // Killed part-way: poll the database until some (not all) episodes are in, then SIGKILL.
@@ -110,14 +96,14 @@ TEST(SweepSigkill, KilledAndResumedEqualsUninterrupted) {
   const int code = wait_for(victim);
   if (code == 0) GTEST_SKIP() << "the sweep finished before it could be killed (" << full_s << " s)";
   EXPECT_EQ(code, 128 + SIGKILL);
-  const std::size_t after_kill = comparable(part_db).size();
+  const std::size_t after_kill = test::comparable_rows(part_db).size();
   EXPECT_LT(after_kill, want.size());
 
   // Resume with the same command: it finishes the rest, and the database equals the reference.
   const pid_t again = spawn_occnav({"sweep", suite, "--out", dir.file("part"), "--jobs", "2", "--quiet"}, log);
   ASSERT_GT(again, 0);
   ASSERT_EQ(wait_for(again), 0);
-  EXPECT_EQ(comparable(part_db), want);
+  EXPECT_EQ(test::comparable_rows(part_db), want);
   std::printf("sigkill test: uninterrupted %.2f s, %zu of %zu episodes stored when killed\n", full_s, after_kill,
               want.size());
 }
