@@ -20,19 +20,6 @@ namespace occnav {
 
 namespace {
 
-// Smallest distance from the car's footprint to any obstacle box, m (+inf without obstacles).
-double clearance_of(const OrientedBox& footprint, const World& world, int* nearest) {
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < world.obstacle_count(); ++i) {
-    const double d = box_distance(footprint, world.obstacle_box(i));
-    if (d < best) {
-      best = d;
-      if (nearest) *nearest = i;
-    }
-  }
-  return best;
-}
-
 // Everything that changes during an episode (the "data" beside the immutable Scenario).
 struct EpisodeState {
   long physics_step = 0;          // physics steps taken
@@ -115,7 +102,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     row.a_lat = on_control_step ? (row.v_lat - st.prev_v_lat) / control_dt : 0.0;
     if (on_control_step) st.prev_v_lat = row.v_lat;
     int nearest = -1;
-    row.clearance = clearance_of(vehicle.footprint(), world, &nearest);
+    row.clearance = world.clearance(vehicle.footprint(), &nearest);
     if (row.clearance < st.closest) {
       st.closest = row.clearance;
       st.closest_t = t;
@@ -169,7 +156,7 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       if (!stop_reason.empty()) {
         TraceRow row = make_row(t, on_control_step);
         row.planned = false;
-        row.visible_count = static_cast<int>(std::count(st.visible.begin(), st.visible.end(), 1));
+        row.visible_count = static_cast<int>(obs.obstacles.size());  // as of the last perception
         rec.trace.push_back(row);
         break;
       }
@@ -178,13 +165,14 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         // Perception: visible obstacles only; note first sights of those hidden at the start.
         const VehicleState& vs = vehicle.state();
         perception.observe(vs.pose, obs.obstacles, st.visible);
-        for (int i = 0; i < n_obstacles; ++i) {
-          if (st.control_step == 0) hidden_at_start[i] = st.visible[i] ? 0 : 1;
-          if (st.visible[i] && !st.seen[i]) {
-            st.seen[i] = 1;
-            if (hidden_at_start[i])
-              rec.events.push_back({t, EventKind::kFirstSeen, i, scenario.obstacles[i].name + " first seen"});
-          }
+        if (st.control_step == 0)
+          for (int i = 0; i < n_obstacles; ++i) hidden_at_start[i] = st.visible[i] ? 0 : 1;
+        for (const VisibleObstacle& o : obs.obstacles) {  // the visible ones, index order
+          const int i = o.id;
+          if (st.seen[i]) continue;
+          st.seen[i] = 1;
+          if (hidden_at_start[i])
+            rec.events.push_back({t, EventKind::kFirstSeen, i, scenario.obstacles[i].name + " first seen"});
         }
         obs.t = t;
         obs.step = st.control_step;
@@ -234,11 +222,10 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       const double t1 = static_cast<double>(st.physics_step) / sim.physics_rate;
       if (std::abs(vehicle.state().v) >= options.stall_speed) stall_since = t1;
 
-      for (int i = 0; i < n_obstacles; ++i) {
-        if (!st.triggered[i] && world.obstacle_triggered(i)) {
-          st.triggered[i] = 1;
-          rec.events.push_back({t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"});
-        }
+      for (const int i : world.new_triggers()) {  // movers started in this step, index order
+        if (st.triggered[i]) continue;
+        st.triggered[i] = 1;
+        rec.events.push_back({t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"});
       }
       for (const ContactEvent& c : world.new_contacts()) {
         st.collided = true;

@@ -26,7 +26,10 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
   const int n = world_.obstacle_count();
   out.clear();
   visible.assign(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
+  // Only obstacles whose bounding box comes within range can have their centre within range (or
+  // contain the robot); the rest are not visible. Candidates come in index order, as before.
+  world_.obstacles_near(pose.p, sensor_.range + 1e-6, candidates_);  // margin: rounding of the box bound
+  for (const int i : candidates_) {
     if (!is_visible(pose, i)) continue;
     visible[static_cast<std::size_t>(i)] = 1;
     const OrientedBox box = world_.obstacle_box(i);

@@ -10,6 +10,8 @@
 
 #include <box2d/box2d.h>
 
+#include "occnav/sim/spatial_grid.hpp"
+
 namespace occnav {
 
 namespace {
@@ -30,6 +32,14 @@ b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}
 b2PolygonShape exact_box(Vec2 size) {
   b2PolygonShape shape;
   shape.SetAsBox(static_cast<float>(0.5 * size.x), static_cast<float>(0.5 * size.y));
+  shape.m_radius = 0.0f;
+  return shape;
+}
+
+// The same box placed at `c` with yaw `yaw` in the frame of a body at the origin.
+b2PolygonShape exact_box(Vec2 size, Vec2 c, double yaw) {
+  b2PolygonShape shape;
+  shape.SetAsBox(static_cast<float>(0.5 * size.x), static_cast<float>(0.5 * size.y), to_b2(c), static_cast<float>(yaw));
   shape.m_radius = 0.0f;
   return shape;
 }
@@ -87,6 +97,9 @@ struct World::Impl {
   std::unique_ptr<b2World> b2;
   b2Body* car = nullptr;
   std::vector<ObstacleState> obstacles;
+  std::vector<int> movers;         // indices of the obstacles with a motion, ascending
+  SpatialGrid static_grid;         // bounding boxes of the static obstacles (they never move)
+  mutable std::vector<int> near;   // query scratch
   std::vector<ContactEvent> new_contacts;
   std::vector<int> new_triggers;
   double t = 0.0;
@@ -104,22 +117,44 @@ struct World::Impl {
     t = 0.0;
 
     obstacles.assign(scenario.obstacles.size(), ObstacleState{});
+    movers.clear();
+    std::vector<Aabb> static_boxes;
+    std::vector<int> static_ids;
+    for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+      if (scenario.obstacles[i].motion) {
+        movers.push_back(static_cast<int>(i));
+      } else {
+        static_boxes.push_back(Aabb::of(scenario.obstacles[i].box));
+        static_ids.push_back(static_cast<int>(i));
+      }
+    }
+    static_grid.build(static_boxes, static_ids);
+    // Static obstacles are fixtures of one static body at the origin: Box2D's per-step loops run
+    // over bodies, so a thousand static bodies would cost a thousand iterations every physics
+    // step, while fixtures only live in the broad-phase tree. Movers keep a kinematic body each.
+    b2BodyDef ground_def;  // static
+    b2Body* ground = b2->CreateBody(&ground_def);
     for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
       const ObstacleSpec& spec = scenario.obstacles[i];
       ObstacleState& st = obstacles[i];
-      b2BodyDef def;  // static by default
-      if (spec.motion) {
-        def.type = b2_kinematicBody;
-        def.allowSleep = false;
-        st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
+      b2FixtureDef fix;
+      fix.userData.pointer = obstacle_tag(static_cast<int>(i));
+      if (!spec.motion) {
+        const b2PolygonShape shape = exact_box(spec.box.size, spec.box.c, spec.box.yaw);
+        fix.shape = &shape;
+        st.body = ground;
+        ground->CreateFixture(&fix);
+        continue;
       }
+      b2BodyDef def;
+      def.type = b2_kinematicBody;
+      def.allowSleep = false;
+      st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
       def.position = to_b2(spec.box.c);
       def.angle = static_cast<float>(spec.box.yaw);
       st.body = b2->CreateBody(&def);
       const b2PolygonShape shape = exact_box(spec.box.size);
-      b2FixtureDef fix;
       fix.shape = &shape;
-      fix.userData.pointer = obstacle_tag(static_cast<int>(i));
       st.body->CreateFixture(&fix);
     }
 
@@ -166,11 +201,10 @@ struct World::Impl {
 
   // Puts every kinematic body where its exact state says (Box2D integrates them during Step).
   void place_movers() {
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (!scenario.obstacles[i].motion) continue;
-      const OrientedBox b = box(static_cast<int>(i));
-      obstacles[i].body->SetTransform(to_b2(b.c), static_cast<float>(b.yaw));
-      obstacles[i].body->SetLinearVelocity(to_b2(velocity(static_cast<int>(i))));
+    for (const int i : movers) {
+      const OrientedBox b = box(i);
+      obstacles[static_cast<std::size_t>(i)].body->SetTransform(to_b2(b.c), static_cast<float>(b.yaw));
+      obstacles[static_cast<std::size_t>(i)].body->SetLinearVelocity(to_b2(velocity(i)));
     }
   }
 };
@@ -187,9 +221,9 @@ void World::step(double dt, const Pose& car_pose, Vec2 car_velocity) {
   w.t += dt;
 
   // Start movers whose trigger the car's centre has reached, then bring every mover to time t.
-  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+  for (const int mi : w.movers) {
+    const auto i = static_cast<std::size_t>(mi);
     const ObstacleSpec& spec = w.scenario.obstacles[i];
-    if (!spec.motion) continue;
     ObstacleState& st = w.obstacles[i];
     if (!st.triggered && w.box(static_cast<int>(i)).distance_to(car_pose.p) <= spec.motion->trigger_distance) {
       st.triggered = true;
@@ -244,6 +278,50 @@ std::vector<int> World::touching() const {
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+double World::clearance(const OrientedBox& footprint, int* nearest) const {
+  const Impl& w = *impl_;
+  double best = std::numeric_limits<double>::infinity();
+  int best_i = -1;
+  // Keeps the smallest (distance, index) pair: the lowest index among equal distances, as a
+  // plain loop over the obstacles in index order would.
+  const auto consider = [&](int i) {
+    const double d = box_distance(footprint, w.box(i));
+    if (d < best || (d == best && i < best_i)) {
+      best = d;
+      best_i = i;
+    }
+  };
+  for (const int i : w.movers) consider(i);
+  // Static obstacles through the grid, in rings of doubling radius: once the best distance is
+  // within the radius searched, every obstacle outside it (bounding-box distance > radius ≥
+  // best, so true distance > best) cannot be nearer or tie. kSlack absorbs rounding between the
+  // bounding-box bound and box_distance, so the pruning never changes the result.
+  constexpr double kSlack = 1e-9;
+  if (!w.static_grid.empty()) {
+    const Aabb q = Aabb::of(footprint);
+    const double reach = w.static_grid.reach(q);
+    for (double r = 2.0;; r *= 2.0) {
+      w.static_grid.query(q, r, w.near);
+      for (const int i : w.near) {
+        if (Aabb::of(w.box(i)).distance_to(q) > best + kSlack) continue;  // a lower bound: cannot win
+        consider(i);
+      }
+      if (best + kSlack <= r || r >= reach) break;
+    }
+  }
+  if (nearest && best_i >= 0) *nearest = best_i;
+  return best;
+}
+
+void World::obstacles_near(Vec2 p, double r, std::vector<int>& out) const {
+  const Impl& w = *impl_;
+  const Aabb q{p, p};
+  w.static_grid.query(q, r, out);
+  for (const int i : w.movers)
+    if (Aabb::of(w.box(i)).distance_to(q) <= r) out.push_back(i);
+  std::sort(out.begin(), out.end());
 }
 
 RayHit World::ray_cast(Vec2 a, Vec2 b) const {

@@ -26,3 +26,9 @@ if(benchmark_FOUND)
   add_executable(bench_planners bench_planners.cpp)
   target_link_libraries(bench_planners PRIVATE occnav_episode benchmark::benchmark occnav_warnings)
 endif()
+
+# ---- simulation (issue: speed): the simulator's cost per control step at 50, 200 and 1000 blocks ----
+if(benchmark_FOUND)
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE occnav_episode benchmark::benchmark occnav_warnings)
+endif()

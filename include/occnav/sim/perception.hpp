@@ -24,6 +24,7 @@ class Perception {
  private:
   SensorSpec sensor_;
   const World& world_;
+  mutable std::vector<int> candidates_;  // scratch of observe(): obstacles within range
 };
 
 }  // namespace occnav

@@ -56,6 +56,14 @@ class World {
   // The car's own fixture never blocks; a ray starting inside a box does not report that box
   // (Box2D polygon ray casts ignore the starting shape). `point` is b when nothing is hit.
   RayHit ray_cast(Vec2 a, Vec2 b) const;
+  // Distance from `footprint` to the nearest obstacle box at its current place, m (+inf without
+  // obstacles); `nearest` (if given) gets that obstacle's index, the lowest among equal distances.
+  // Exactly the minimum of box_distance over every obstacle, found through a spatial grid of the
+  // static ones (pruned by bounding-box lower bounds) plus every mover.
+  double clearance(const OrientedBox& footprint, int* nearest = nullptr) const;
+  // Indices (ascending) of the obstacles whose axis-aligned bounding box comes within `r` of `p`
+  // at their current place: a superset of those whose centre is within r.
+  void obstacles_near(Vec2 p, double r, std::vector<int>& out) const;
 
  private:
   struct Impl;
