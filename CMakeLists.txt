@@ -91,25 +91,32 @@ if(OCCNAV_WITH_RENDER AND PkgConfig_FOUND AND PNG_FOUND)
 endif()
 file(GLOB OCCNAV_RENDER_COMMON CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/common/*.cpp)
 if(OCCNAV_HAVE_OSMESA)
-  file(GLOB OCCNAV_RENDER_IMPL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/osmesa/*.cpp)
+  # OSMesa (and the libLLVM behind llvmpipe) lives in a module loaded on first use, so processes
+  # that never render do not pay ≈ 75 ms of CPU loading it (src/render/osmesa/gl_module_abi.hpp).
+  add_library(occnav_render_osmesa MODULE ${CMAKE_SOURCE_DIR}/src/render/osmesa/osmesa_renderer.cpp
+              ${CMAKE_SOURCE_DIR}/src/render/common/font.cpp ${CMAKE_SOURCE_DIR}/src/render/common/font_atlas_data.cpp
+              ${CMAKE_SOURCE_DIR}/src/core/error.cpp)
+  target_include_directories(occnav_render_osmesa PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  set_target_properties(occnav_render_osmesa PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # OSMesa alone provides the GL symbols (linking libGL first gives a blank image).
+  target_link_libraries(occnav_render_osmesa PRIVATE PkgConfig::OSMESA occnav_warnings)
+  target_link_options(occnav_render_osmesa PRIVATE -Wl,--no-undefined)
+  set(OCCNAV_RENDER_IMPL ${CMAKE_SOURCE_DIR}/src/render/module/module_renderer.cpp)
 else()
   file(GLOB OCCNAV_RENDER_IMPL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/noop/*.cpp)
 endif()
-if(NOT OCCNAV_RENDER_COMMON AND NOT OCCNAV_RENDER_IMPL)
-  add_library(occnav_render INTERFACE)  # no renderer sources yet
-  target_link_libraries(occnav_render INTERFACE occnav_episode)
-elseif(OCCNAV_HAVE_OSMESA)
-  add_library(occnav_render STATIC ${OCCNAV_RENDER_COMMON} ${OCCNAV_RENDER_IMPL})
-  target_link_libraries(occnav_render PUBLIC occnav_episode PRIVATE occnav_warnings)
-  # OSMesa alone provides the GL symbols (linking libGL first gives a blank image).
-  target_link_libraries(occnav_render PRIVATE PkgConfig::OSMESA PNG::PNG)
+add_library(occnav_render STATIC ${OCCNAV_RENDER_COMMON} ${OCCNAV_RENDER_IMPL})
+target_link_libraries(occnav_render PUBLIC occnav_episode PRIVATE occnav_warnings)
+if(PNG_FOUND)
+  target_link_libraries(occnav_render PRIVATE PNG::PNG)
+endif()
+if(OCCNAV_HAVE_OSMESA)
+  add_dependencies(occnav_render occnav_render_osmesa)
+  target_link_libraries(occnav_render PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(occnav_render PUBLIC OCCNAV_HAVE_OSMESA=1)
-else()
-  add_library(occnav_render STATIC ${OCCNAV_RENDER_COMMON} ${OCCNAV_RENDER_IMPL})
-  target_link_libraries(occnav_render PUBLIC occnav_episode PRIVATE occnav_warnings)
-  if(PNG_FOUND)
-    target_link_libraries(occnav_render PRIVATE PNG::PNG)
-  endif()
+  target_compile_definitions(occnav_render PRIVATE
+    OCCNAV_RENDER_MODULE_BUILT="$<TARGET_FILE:occnav_render_osmesa>")
 endif()
 message(STATUS "occnav: OSMesa renderer ${OCCNAV_HAVE_OSMESA}")
 

@@ -35,6 +35,9 @@ occnav_unit_tests(cli occnav_episode)
 # CLI tests drive the built binary.
 if(TARGET test_cli)
   add_dependencies(test_cli occnav)
+  if(OCCNAV_HAVE_OSMESA)  # the render-module tests need to know whether the build has one
+    target_compile_definitions(test_cli PRIVATE OCCNAV_HAVE_OSMESA=1)
+  endif()
 endif()
 
 # Benchmarks are programs, not tests (tests/bench/).

@@ -4,6 +4,8 @@
 // ≈ 40 ms, first frame ≈ 120 ms); calls are serialised by a mutex and the context is made current
 // on the calling thread each time, so any thread may render.
 //
+// Built as its own module, loaded on first use (gl_module_abi.hpp says why); exceptions stay inside.
+//
 // Gotchas handled here (DESIGN.md §6): only OSMesa is linked for GL symbols (never libGL);
 // glFinish() before reading; GL rows come bottom first — the projection maps our y-down pixel
 // rows onto GL rows 0..h-1 in order, so glReadPixels returns the top image row first, no flip.
@@ -12,11 +14,14 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <cstdio>
+#include <exception>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "../common/font.hpp"
+#include "gl_module_abi.hpp"
 #include "occnav/render/renderer.hpp"
 
 namespace occnav {
@@ -199,17 +204,29 @@ class GlContext {
   int fbo_w_ = 0, fbo_h_ = 0;
 };
 
-class OsmesaRenderer final : public Renderer {
- public:
-  bool available() const override { return GlContext::instance().ok(); }
-  std::string description() const override { return GlContext::instance().description(); }
+int module_available() { return GlContext::instance().ok() ? 1 : 0; }
 
- protected:
-  Image do_rasterize(const DrawList& list) override { return GlContext::instance().draw(list); }
-};
+const char* module_description() { return GlContext::instance().description().c_str(); }
+
+int module_draw(const DrawList* list, Image* out, char* err, std::size_t err_size) {
+  try {
+    *out = GlContext::instance().draw(*list);
+    return kOccnavGlOk;
+  } catch (const RenderUnavailable& e) {
+    std::snprintf(err, err_size, "%s", e.what());
+    return kOccnavGlUnavailable;
+  } catch (const std::exception& e) {
+    std::snprintf(err, err_size, "%s", e.what());
+    return kOccnavGlFailed;
+  }
+}
 
 }  // namespace
 
-std::unique_ptr<Renderer> make_renderer() { return std::make_unique<OsmesaRenderer>(); }
-
 }  // namespace occnav
+
+extern "C" __attribute__((visibility("default"))) const OccnavGlModule* occnav_gl_module() {
+  static const OccnavGlModule module{kOccnavGlModuleAbi, occnav::module_available, occnav::module_description,
+                                     occnav::module_draw};
+  return &module;
+}

@@ -33,9 +33,10 @@ struct ProcessResult {
 };
 
 // Runs occnav with `args`; its output goes through `work_dir`/.output (removed afterwards).
-// With `chdir_into`, the child runs in `work_dir`.
+// With `chdir_into`, the child runs in `work_dir`. `extra_env` ("NAME=value" entries) is added
+// to this process's environment for the child.
 inline ProcessResult run_occnav(const std::vector<std::string>& args, const std::filesystem::path& work_dir,
-                                bool chdir_into = false) {
+                                bool chdir_into = false, const std::vector<std::string>& extra_env = {}) {
   const std::filesystem::path out_file = work_dir / ".output";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -51,10 +52,16 @@ inline ProcessResult run_occnav(const std::vector<std::string>& args, const std:
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
 
+  std::vector<std::string> env_store(extra_env);
+  for (char** e = environ; *e; ++e) env_store.emplace_back(*e);
+  std::vector<char*> envp;
+  for (auto& e : env_store) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
   ProcessResult r;
   pid_t pid = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) return r;
   r.spawned = true;

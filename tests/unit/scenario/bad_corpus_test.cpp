@@ -2,6 +2,8 @@
 // files with "# expect-line:" / "# expect-text:" headers also get their message checked.
 #include <gtest/gtest.h>
 
+#include <ctime>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -43,10 +45,17 @@ Expectation read_expectation(const fs::path& file) {
   return e;
 }
 
+// CPU time of this thread, s: a hang shows in it as in wall time, but a loaded machine does not.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // Loads `path` and returns the InputError message (fails the test when nothing is thrown or the
-// load takes kTimeLimit or more).
+// load takes kTimeLimit or more of this thread's CPU time).
 std::string rejection_of(const std::string& path) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = thread_cpu_seconds();
   std::string message;
   try {
     (void)load_scenario_file(path);
@@ -54,7 +63,7 @@ std::string rejection_of(const std::string& path) {
   } catch (const InputError& e) {
     message = e.what();
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = thread_cpu_seconds() - t0;
   EXPECT_LT(seconds, kTimeLimit) << path;
   return message;
 }
