@@ -62,7 +62,7 @@ int run(const RunOptions& o) {
   const std::filesystem::path dir(out);
   write_file_atomic((dir / "result.json").string(), result_to_json(result, scenario).dump(2) + "\n");
   write_file_atomic((dir / "trace.csv").string(), trace_to_csv(result.record));
-  write_file_atomic((dir / "steps.json").string(), steps_to_json(result.record).dump() + "\n");
+  write_file_atomic((dir / "steps.json").string(), steps_json_text(result.record));
   if (!o.snapshots.empty()) {
     // Drawn from the recorded steps after the run, so snapshots never change the episode.
     snap.out_dir = (dir / "snapshots").string();

@@ -18,6 +18,9 @@ nlohmann::json result_to_json(const EpisodeResult& r, const Scenario& scenario);
 std::string trace_to_csv(const EpisodeRecord& record);
 // Recorded steps (for `occnav render`) as JSON, and back.
 nlohmann::json steps_to_json(const EpisodeRecord& record);
+// The same document as steps_to_json(record).dump() + "\n" means, written directly as text
+// without building the tree (one step a line; equal to the tree once parsed, number for number).
+std::string steps_json_text(const EpisodeRecord& record);
 std::vector<RecordedStep> steps_from_json(const nlohmann::json& j);
 // Writes `content` to `path` atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::string& path, const std::string& content);
