@@ -23,6 +23,34 @@ if(OCCNAV_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ---- optional Python module (python/): needs pybind11 and NumPy for the Debian interpreter ----
+# Found before the libraries are defined: the module links them, so they are built
+# position-independent (-fPIC) when it is built. Not in the sanitizer build (an ASan-instrumented
+# module does not load into an uninstrumented python3); its tests then report "skipped".
+option(OCCNAV_WITH_PYTHON "Build the Python module when pybind11 and NumPy are found" ON)
+set(OCCNAV_HAVE_PYTHON OFF)
+set(OCCNAV_PYTHON_WHY "disabled (OCCNAV_WITH_PYTHON=OFF)")
+if(OCCNAV_WITH_PYTHON AND OCCNAV_SANITIZE)
+  set(OCCNAV_PYTHON_WHY "not built in the sanitizer build")
+elseif(OCCNAV_WITH_PYTHON)
+  # Debian's python3, which python3-numpy and pybind11-dev serve, even when another python3
+  # comes first on PATH (override with -DPython3_EXECUTABLE=...).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(OCCNAV_HAVE_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    set(OCCNAV_PYTHON_WHY "pybind11, python3-dev or python3-numpy not found")
+  endif()
+endif()
+message(STATUS "occnav: Python module ${OCCNAV_HAVE_PYTHON}")
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -133,6 +161,10 @@ endif()
 file(GLOB OCCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(occnav ${OCCNAV_CLI_SOURCES})
 target_link_libraries(occnav PRIVATE occnav_core occnav_render CLI11::CLI11 occnav_warnings)
+
+if(OCCNAV_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(OCCNAV_BUILD_TESTS)
   enable_testing()

@@ -46,60 +46,39 @@ struct EpisodeState {
   double closest = std::numeric_limits<double>::infinity();  // smallest clearance in the trace, m
   double closest_t = 0.0;
   int closest_obstacle = -1;
+  double stall_since = 0.0;       // last time the robot moved at stall_speed or faster, s
 };
 
 }  // namespace
 
-EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options) {
-  // Set-up: bad configuration throws InputError here, before anything runs.
-  EpisodeResult result;
-  result.scenario_name = scenario.name;
-  result.planner = options.planner;
-  result.seed = options.seed.value_or(scenario.seed);
-  result.overrides = options.overrides;
-  std::unique_ptr<Planner> planner = make_planner(options.planner, scenario, options.overrides);
-  result.params = planner->params();
-  if (options.configure_planner) options.configure_planner(*planner);
+struct EpisodeSim::Impl {
+  Impl(const Scenario& sc, std::uint64_t seed_, const EpisodeOptions& opt)
+      : scenario(sc), options(opt), seed(seed_), world(sc), vehicle(sc.robot), perception(sc.sensor, world) {}
 
-  const SimSpec& sim = scenario.sim;
-  if (!(sim.physics_rate > 0.0) || !(sim.control_rate > 0.0) || sim.control_rate > sim.physics_rate)
-    throw InputError("simulation rates must be positive with control_rate <= physics_rate");
-  const double dt = 1.0 / sim.physics_rate;
-  const long substeps = std::max(1L, std::lround(sim.physics_rate / sim.control_rate));
-  const double control_dt = dt * static_cast<double>(substeps);
-  const long max_physics_steps = std::lround(std::ceil(sim.time_limit / dt - 1e-9));
-
-  World world(scenario);
-  AckermannVehicle vehicle(scenario.robot);
-  vehicle.reset(scenario.robot.start);
-  const Perception perception(scenario.sensor, world);
-  planner->reset(result.seed);
-
-  const int n_obstacles = world.obstacle_count();
+  const Scenario& scenario;
+  EpisodeOptions options;
+  std::uint64_t seed;
+  double dt = 0.0;
+  long substeps = 1;
+  double control_dt = 0.0;
+  long max_physics_steps = 0;
+  World world;
+  AckermannVehicle vehicle;
+  Perception perception;
+  int n_obstacles = 0;
   EpisodeState st;
-  st.visible.assign(n_obstacles, 0);
-  st.seen.assign(n_obstacles, 0);
-  st.triggered.assign(n_obstacles, 0);
-  std::vector<char> hidden_at_start(n_obstacles, 0);
-
-  // The observation is reused every step; its pointers point into the scenario.
-  Observation obs;
-  obs.seed = result.seed;
-  obs.goal = scenario.robot.goal;
-  obs.v_ref = scenario.robot.v_ref;
-  obs.reference_path = &scenario.reference_path;
-  obs.sensor = scenario.sensor;
-  obs.robot = &scenario.robot;
-  obs.default_obstacle_size = scenario.default_obstacle_size;
-  obs.control_period = control_dt;
-
-  EpisodeRecord& rec = result.record;
-  rec.trace.reserve(static_cast<std::size_t>(max_physics_steps / substeps + 2));
-  const bool want_steps = options.record_steps || static_cast<bool>(options.on_step);
-  const auto wall_start = std::chrono::steady_clock::now();
+  std::vector<char> hidden_at_start;
+  Observation obs;       // reused every step; its pointers point into the scenario
+  EpisodeResult result;  // record and status; metrics at finish()
+  bool want_steps = false;
+  std::chrono::steady_clock::time_point wall_start;
+  bool done = false;
+  bool finished = false;
+  std::string stop_reason;  // empty while running
+  TraceRow pending;         // the current control step's row, completed by step()
 
   // A trace row of the current state; the plan fields are filled by the caller.
-  auto make_row = [&](double t, bool on_control_step) {
+  TraceRow make_row(double t, bool on_control_step) {
     const VehicleState& vs = vehicle.state();
     TraceRow row;
     row.t = t;
@@ -122,10 +101,10 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       st.closest_obstacle = nearest;
     }
     return row;
-  };
+  }
 
   // A snapshot of the world for replay and rendering.
-  auto make_step = [&](double t, const Plan& plan) {
+  RecordedStep make_step(double t, const Plan& plan) {
     RecordedStep s;
     const VehicleState& vs = vehicle.state();
     s.t = t;
@@ -143,20 +122,22 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     }
     s.plan = plan;
     return s;
-  };
+  }
 
-  std::string stop_reason;  // empty while running
-  try {
-    double stall_since = 0.0;  // last time the robot moved at stall_speed or faster, s
+  double now() const { return static_cast<double>(st.physics_step) / scenario.sim.physics_rate; }  // exact for round rates
+
+  // Runs physics steps until the next control step (observation ready) or a stop condition.
+  void advance() {
+    EpisodeRecord& rec = result.record;
     while (true) {
-      const double t = static_cast<double>(st.physics_step) / sim.physics_rate;  // exact for round rates
+      const double t = now();
       const bool on_control_step = st.physics_step % substeps == 0;
 
       // Stop conditions, checked on the state reached by the last physics step.
       if (st.goal_reached) stop_reason = "goal";
-      else if (st.collided && sim.stop_on_collision) stop_reason = "collision";
+      else if (st.collided && scenario.sim.stop_on_collision) stop_reason = "collision";
       else if (st.physics_step >= max_physics_steps) stop_reason = "time limit";
-      else if (options.stall_time > 0.0 && t - stall_since >= options.stall_time) {
+      else if (options.stall_time > 0.0 && t - st.stall_since >= options.stall_time) {
         rec.events.push_back({t, EventKind::kStalled, -1, "stood still"});
         stop_reason = "stalled";
       }
@@ -171,7 +152,8 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         row.planned = false;
         row.visible_count = static_cast<int>(std::count(st.visible.begin(), st.visible.end(), 1));
         rec.trace.push_back(row);
-        break;
+        done = true;
+        return;
       }
 
       if (on_control_step) {
@@ -192,70 +174,154 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         obs.v = vs.v;
         obs.omega = vs.omega;
         obs.steer = vs.steer;
-
-        // Plan; a planner that throws ends the episode with an error status, not the program.
-        TraceRow row = make_row(t, true);
-        const Plan* plan = nullptr;
-        if (options.on_observation) options.on_observation(obs);
-        try {
-          plan = &planner->plan(obs);
-        } catch (const std::exception& e) {
-          result.status = std::string("error: planner ") + options.planner + ": " + e.what();
-        }
-        if (!plan) {
-          row.planned = false;
-          row.visible_count = static_cast<int>(obs.obstacles.size());
-          rec.trace.push_back(row);
-          break;
-        }
-        row.v_cmd = plan->v_cmd;
-        row.omega_cmd = plan->omega_cmd;
-        row.plan_ms = plan->telemetry.plan_ms;
-        row.solve_ms = plan->telemetry.solve_ms;
-        row.iterations = plan->telemetry.iterations;
-        row.converged = plan->telemetry.converged;
-        row.fallback = plan->telemetry.fallback || plan->status == PlanStatus::kFallback;
-        row.status = plan->status;
-        row.visible_count = static_cast<int>(obs.obstacles.size());
-        rec.trace.push_back(row);
-        if (want_steps) {
-          RecordedStep s = make_step(t, *plan);
-          if (options.on_step) options.on_step(s);
-          if (options.record_steps) rec.steps.push_back(std::move(s));
-        }
-        vehicle.set_command(plan->v_cmd, plan->omega_cmd);
-        ++st.control_step;
+        pending = make_row(t, true);
+        return;  // the caller plans
       }
-
-      // Physics: the car integrates first, then the world follows it and reports contacts.
-      vehicle.step(dt);
-      world.step(dt, vehicle.state().pose, vehicle.state().velocity);
-      ++st.physics_step;
-      const double t1 = static_cast<double>(st.physics_step) / sim.physics_rate;
-      if (std::abs(vehicle.state().v) >= options.stall_speed) stall_since = t1;
-
-      for (int i = 0; i < n_obstacles; ++i) {
-        if (!st.triggered[i] && world.obstacle_triggered(i)) {
-          st.triggered[i] = 1;
-          rec.events.push_back({t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"});
-        }
-      }
-      for (const ContactEvent& c : world.new_contacts()) {
-        st.collided = true;
-        const std::string who = c.obstacle >= 0 && c.obstacle < n_obstacles ? scenario.obstacles[c.obstacle].name : "?";
-        rec.events.push_back({t1, EventKind::kCollision, c.obstacle, "contact with " + who});
-      }
-      if (!st.goal_reached && distance(vehicle.state().pose.p, scenario.robot.goal) <= scenario.robot.goal_tolerance) {
-        st.goal_reached = true;
-        rec.events.push_back({t1, EventKind::kGoalReached, -1, "within the goal tolerance"});
-      }
+      physics_step();
     }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    result.status = std::string("error: ") + e.what();
   }
 
+  // One physics step: the car integrates first, then the world follows it and reports contacts.
+  void physics_step() {
+    EpisodeRecord& rec = result.record;
+    vehicle.step(dt);
+    world.step(dt, vehicle.state().pose, vehicle.state().velocity);
+    ++st.physics_step;
+    const double t1 = now();
+    if (std::abs(vehicle.state().v) >= options.stall_speed) st.stall_since = t1;
+
+    for (int i = 0; i < n_obstacles; ++i) {
+      if (!st.triggered[i] && world.obstacle_triggered(i)) {
+        st.triggered[i] = 1;
+        rec.events.push_back({t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"});
+      }
+    }
+    for (const ContactEvent& c : world.new_contacts()) {
+      st.collided = true;
+      const std::string who = c.obstacle >= 0 && c.obstacle < n_obstacles ? scenario.obstacles[c.obstacle].name : "?";
+      rec.events.push_back({t1, EventKind::kCollision, c.obstacle, "contact with " + who});
+    }
+    if (!st.goal_reached && distance(vehicle.state().pose.p, scenario.robot.goal) <= scenario.robot.goal_tolerance) {
+      st.goal_reached = true;
+      rec.events.push_back({t1, EventKind::kGoalReached, -1, "within the goal tolerance"});
+    }
+  }
+
+  // Runs `f`; a fault (other than bad input) ends the episode with an error status, as a fault in
+  // the loop always has.
+  template <class F>
+  void guarded(F&& f) {
+    try {
+      f();
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      result.status = std::string("error: ") + e.what();
+      done = true;
+    }
+  }
+};
+
+EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& options) {
+  const SimSpec& sim = scenario.sim;
+  if (!(sim.physics_rate > 0.0) || !(sim.control_rate > 0.0) || sim.control_rate > sim.physics_rate)
+    throw InputError("simulation rates must be positive with control_rate <= physics_rate");
+  impl_ = std::make_unique<Impl>(scenario, seed, options);
+  Impl& m = *impl_;
+  m.dt = 1.0 / sim.physics_rate;
+  m.substeps = std::max(1L, std::lround(sim.physics_rate / sim.control_rate));
+  m.control_dt = m.dt * static_cast<double>(m.substeps);
+  m.max_physics_steps = std::lround(std::ceil(sim.time_limit / m.dt - 1e-9));
+  m.vehicle.reset(scenario.robot.start);
+
+  m.n_obstacles = m.world.obstacle_count();
+  m.st.visible.assign(m.n_obstacles, 0);
+  m.st.seen.assign(m.n_obstacles, 0);
+  m.st.triggered.assign(m.n_obstacles, 0);
+  m.hidden_at_start.assign(m.n_obstacles, 0);
+
+  Observation& obs = m.obs;
+  obs.seed = seed;
+  obs.goal = scenario.robot.goal;
+  obs.v_ref = scenario.robot.v_ref;
+  obs.reference_path = &scenario.reference_path;
+  obs.sensor = scenario.sensor;
+  obs.robot = &scenario.robot;
+  obs.default_obstacle_size = scenario.default_obstacle_size;
+  obs.control_period = m.control_dt;
+
+  m.result.scenario_name = scenario.name;
+  m.result.seed = seed;
+  m.result.record.trace.reserve(static_cast<std::size_t>(m.max_physics_steps / m.substeps + 2));
+  m.want_steps = options.record_steps || static_cast<bool>(options.on_step);
+  m.wall_start = std::chrono::steady_clock::now();
+  m.guarded([&] { m.advance(); });
+}
+
+EpisodeSim::~EpisodeSim() = default;
+
+bool EpisodeSim::done() const { return impl_->done; }
+double EpisodeSim::time() const { return impl_->now(); }
+int EpisodeSim::control_step() const { return impl_->st.control_step; }
+const std::string& EpisodeSim::stop_reason() const { return impl_->stop_reason; }
+
+const Observation& EpisodeSim::observation() const {
+  OCCNAV_DEMAND(!impl_->done);
+  return impl_->obs;
+}
+
+void EpisodeSim::step(const Plan& plan) {
+  Impl& m = *impl_;
+  OCCNAV_DEMAND(!m.done);
+  m.guarded([&] {
+    TraceRow& row = m.pending;
+    row.v_cmd = plan.v_cmd;
+    row.omega_cmd = plan.omega_cmd;
+    row.plan_ms = plan.telemetry.plan_ms;
+    row.solve_ms = plan.telemetry.solve_ms;
+    row.iterations = plan.telemetry.iterations;
+    row.converged = plan.telemetry.converged;
+    row.fallback = plan.telemetry.fallback || plan.status == PlanStatus::kFallback;
+    row.status = plan.status;
+    row.visible_count = static_cast<int>(m.obs.obstacles.size());
+    m.result.record.trace.push_back(row);
+    if (m.want_steps) {
+      RecordedStep s = m.make_step(m.obs.t, plan);
+      if (m.options.on_step) m.options.on_step(s);
+      if (m.options.record_steps) m.result.record.steps.push_back(std::move(s));
+    }
+    m.vehicle.set_command(plan.v_cmd, plan.omega_cmd);
+    ++m.st.control_step;
+    m.physics_step();
+    m.advance();
+  });
+}
+
+void EpisodeSim::stop_here(const std::string& status) {
+  Impl& m = *impl_;
+  OCCNAV_DEMAND(!m.done);
+  m.result.status = status;
+  TraceRow row = m.pending;
+  row.planned = false;
+  row.visible_count = static_cast<int>(m.obs.obstacles.size());
+  m.result.record.trace.push_back(row);
+  m.stop_reason = status == "ok" ? "stopped" : "planner error";
+  m.done = true;
+}
+
+void EpisodeSim::fail(const std::string& status) {
+  Impl& m = *impl_;
+  m.result.status = status;
+  m.done = true;
+}
+
+EpisodeResult EpisodeSim::finish() {
+  Impl& m = *impl_;
+  OCCNAV_DEMAND(!m.finished);
+  if (!m.done) stop_here("ok");
+  m.finished = true;
+  EpisodeState& st = m.st;
+  EpisodeRecord& rec = m.result.record;
   // Closest approach over the trace (a collision is an approach to 0 at its time).
   if (st.closest_obstacle >= 0) {
     EpisodeEvent e{st.closest_t, EventKind::kClosestApproach, st.closest_obstacle, ""};
@@ -268,13 +334,56 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       }
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f m", st.closest);
-    e.detail = "clearance " + std::string(buf) + " to " + scenario.obstacles[e.obstacle].name;
+    e.detail = "clearance " + std::string(buf) + " to " + m.scenario.obstacles[e.obstacle].name;
     // Keep the events in time order (stable: equal times keep their order of occurrence).
     auto pos = std::upper_bound(rec.events.begin(), rec.events.end(), e.t,
                                 [](double tt, const EpisodeEvent& x) { return tt < x.t; });
     rec.events.insert(pos, e);
   }
-  result.metrics = compute_metrics(rec, scenario);
+  m.result.metrics = compute_metrics(rec, m.scenario);
+  return std::move(m.result);
+}
+
+Vec2 limit_command(const RobotSpec& robot, double v, double omega) {
+  const double vc = std::clamp(v, robot.min_speed, robot.max_speed);
+  const double w_max = std::max(robot.max_yaw_rate(vc), 1e-9);
+  return {vc, std::clamp(omega, -w_max, w_max)};
+}
+
+EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options) {
+  // Set-up: bad configuration throws InputError here, before anything runs.
+  std::unique_ptr<Planner> planner = make_planner(options.planner, scenario, options.overrides);
+  ParamSet params = planner->params();
+  if (options.configure_planner) options.configure_planner(*planner);
+  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+
+  EpisodeSim sim(scenario, seed, options);
+  planner->reset(seed);
+  while (!sim.done()) {
+    const Observation& obs = sim.observation();
+    // A fault in the observer ends the episode; a planner that throws ends it with an error
+    // status, not the program.
+    try {
+      if (options.on_observation) options.on_observation(obs);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      sim.fail(std::string("error: ") + e.what());
+      break;
+    }
+    const Plan* plan = nullptr;
+    try {
+      plan = &planner->plan(obs);
+    } catch (const std::exception& e) {
+      sim.stop_here(std::string("error: planner ") + options.planner + ": " + e.what());
+      break;
+    }
+    sim.step(*plan);
+  }
+  EpisodeResult result = sim.finish();
+  result.planner = options.planner;
+  result.params = std::move(params);
+  result.overrides = options.overrides;
   return result;
 }
 

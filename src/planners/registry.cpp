@@ -1,15 +1,22 @@
 #include "occnav/planning/registry.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "occnav/planners/cmpc.hpp"
 #include "occnav/planners/control_tree.hpp"
 #include "occnav/planners/tracker.hpp"
 
 namespace occnav {
 
-const std::vector<PlannerInfo>& planner_registry() {
-  // Fixed order: the paper's Table I order, then the sanity baseline.
-  static const std::vector<PlannerInfo> registry = [] {
-    std::vector<PlannerInfo> r;
+namespace {
+
+constexpr std::size_t kBuiltinPlanners = 6;
+
+std::deque<PlannerInfo>& registry_storage() {
+  // Fixed order: the paper's Table I order, then the sanity baseline; external planners follow.
+  static std::deque<PlannerInfo> registry = [] {
+    std::deque<PlannerInfo> r;
     r.push_back(control_tree_info());
     r.push_back(mpc_best_info());
     r.push_back(mpc_worst_info());
@@ -19,6 +26,36 @@ const std::vector<PlannerInfo>& planner_registry() {
     return r;
   }();
   return registry;
+}
+
+}  // namespace
+
+const std::deque<PlannerInfo>& planner_registry() { return registry_storage(); }
+
+bool is_external_planner(const std::string& name) {
+  const auto& r = registry_storage();
+  for (std::size_t i = kBuiltinPlanners; i < r.size(); ++i)
+    if (r[i].name == name) return true;
+  return false;
+}
+
+void register_external_planner(PlannerInfo info) {
+  // Names end up in file names, case ids and table cells: keep them plain.
+  const bool plain = !info.name.empty() && info.name.size() <= 64 &&
+                     std::all_of(info.name.begin(), info.name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+                     });
+  if (!plain)
+    throw InputError("planner name '" + info.name + "': must be 1-64 letters, digits, '_', '-' or '.'");
+  if (!info.declare || !info.make) throw InputError("planner '" + info.name + "': needs declare and make functions");
+  auto& r = registry_storage();
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (r[i].name != info.name) continue;
+    if (i < kBuiltinPlanners) throw InputError("planner name '" + info.name + "' is a built-in planner");
+    r[i] = std::move(info);
+    return;
+  }
+  r.push_back(std::move(info));
 }
 
 const PlannerInfo& find_planner(const std::string& name) {

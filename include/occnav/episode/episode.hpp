@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -53,6 +54,51 @@ struct EpisodeResult {
   EpisodeRecord record;
   std::string status = "ok";           // "ok", or "error: ..." when the episode could not finish
 };
+
+// The episode's simulator, driven one control step at a time (the loop of run_episode turned
+// inside out, for planners that live outside the registry, e.g. in Python). Construction builds
+// the world and advances to the first control step; then, until done(): read observation(), decide
+// a command, call step(). finish() closes the trace and computes the metrics. run_episode is this
+// loop with a registered planner, so both give the same trace for the same commands.
+// `scenario` is kept by reference and must outlive the object.
+class EpisodeSim {
+ public:
+  // Throws InputError for unusable simulation rates. Uses options.stall_time, stall_speed,
+  // wall_clock_limit_s, record_steps and on_step; the planner fields are not used.
+  EpisodeSim(const Scenario& scenario, std::uint64_t seed, const EpisodeOptions& options);
+  ~EpisodeSim();
+  EpisodeSim(const EpisodeSim&) = delete;
+  EpisodeSim& operator=(const EpisodeSim&) = delete;
+
+  // True once a stop condition held (goal, collision with stop_on_collision, time limit, stall,
+  // wall-clock limit) or the episode failed; the trace then holds its final row.
+  bool done() const;
+  // What the planner is given at the current control step (only visible obstacles). Its raw
+  // pointers point into the scenario. InternalError when done().
+  const Observation& observation() const;
+  double time() const;            // simulation time of the current control step, s
+  int control_step() const;       // control steps taken so far
+  const std::string& stop_reason() const;  // "" while running; "goal", "time limit", ...
+  // Applies `plan` (its command, already within the car's limits, and its telemetry for the
+  // trace) for one control period, then advances to the next control step or a stop.
+  void step(const Plan& plan);
+  // Ends the episode at the current control step without a command: the step's row is kept
+  // (unplanned) and `status` ("error: ..." for a planner failure, or "ok") becomes the result's.
+  void stop_here(const std::string& status);
+  // Ends the episode with `status` without a final row (a fault outside the planner call).
+  void fail(const std::string& status);
+  // Closes the episode (stop_here("ok") first if it is still running) and returns the record
+  // and metrics; the planner fields of the result are left for the caller. Call once.
+  EpisodeResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Clamps a command to the car's input limits: speed within [min_speed, max_speed], yaw rate
+// within what the steering allows at that speed (what Planner::plan guarantees).
+Vec2 limit_command(const RobotSpec& robot, double v, double omega);
 
 // Runs one episode. Bad configuration (unknown planner or parameter) throws InputError; a
 // planner fault is survived and counted (fallbacks), never thrown.

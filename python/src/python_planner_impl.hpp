@@ -1,0 +1,18 @@
+// Template part of python_planner.hpp.
+#pragma once
+
+#include <mutex>
+
+namespace occnav::py_bind {
+
+std::mutex& python_call_mutex();
+
+template <class F>
+auto with_python(F&& f) -> decltype(f()) {
+  if (PyGILState_Check()) return f();
+  std::lock_guard lock(python_call_mutex());
+  pybind11::gil_scoped_acquire gil;
+  return f();
+}
+
+}  // namespace occnav::py_bind
