@@ -16,6 +16,7 @@ Bad input raises :class:`InputError` (a ``ValueError``) carrying ``file``, ``lin
 
 from __future__ import annotations
 
+import inspect as _inspect
 import json as _json
 import numbers as _numbers
 import os as _os
@@ -323,7 +324,7 @@ def planner_docs() -> str:
     return "\n".join(lines)
 
 
-_RUN_DOC = run.__doc__
+_RUN_DOC = _inspect.cleandoc(run.__doc__)
 
 
 def _refresh_docs() -> None:

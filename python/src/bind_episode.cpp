@@ -25,6 +25,7 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 struct PyResult {
   ScenarioPtr scenario;
   EpisodeResult result;
+  double wall_s = 0.0;  // run_episode's own wall time (run() only), s
 };
 
 py::list planner_list() {
@@ -197,6 +198,8 @@ void bind_episode(py::module_& m) {
       .def_property_readonly("params", [](const PyResult& r) { return param_values(r.result.params); },
                              "Resolved planner parameters {key: value}.")
       .def_property_readonly("overrides", [](const PyResult& r) { return r.result.overrides; })
+      .def_property_readonly("wall_s", [](const PyResult& r) { return r.wall_s; },
+                             "Wall time of the C++ episode alone (run_episode, GIL released), s; 0 from Episode.")
       .def_property_readonly("metrics", [](const PyResult& r) { return metrics_dict(r.result.metrics); },
                              "The metrics of DESIGN.md §4 {key: float} (flags 0/1), plus first_collision_obstacle.")
       .def_property_readonly("trace", [](const PyResult& r) { return trace_columns(r.result.record.trace); },
@@ -240,7 +243,9 @@ void bind_episode(py::module_& m) {
         {
           RunGuard guard;
           py::gil_scoped_release release;
+          const auto t0 = std::chrono::steady_clock::now();
           out->result = run_episode(*scenario, eo);
+          out->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         return out;
       },

@@ -92,15 +92,23 @@ TEST(EpisodeSim, StopsAtTheTimeLimitAndOnCollision) {
   EXPECT_FALSE(r.record.trace.back().planned);
   EXPECT_THROW(sim.finish(), InternalError);
 
-  // Straight into the mover's path with stop_on_collision: the episode ends at the contact.
+  // Straight into a block on the route with stop_on_collision: the episode ends at the contact,
+  // when the car's front (0.4 m ahead of its centre) reaches the block's face at x = 9.25 m.
   s = occluded();
   s.sim.stop_on_collision = true;
+  ObstacleSpec wall;
+  wall.name = "wall";
+  wall.box = {{10.0, 0.0}, {1.5, 1.5}, 0.0};
+  s.obstacles = {wall};  // nothing else to run into
   EpisodeSim crash(s, 1, {});
   Plan go;
   go.v_cmd = 1.8;
   while (!crash.done()) crash.step(go);
   EXPECT_EQ(crash.stop_reason(), "collision");
-  EXPECT_TRUE(crash.finish().metrics.collision);
+  const EpisodeResult c = crash.finish();
+  EXPECT_TRUE(c.metrics.collision);
+  EXPECT_EQ(c.metrics.first_collision_obstacle, "wall");
+  EXPECT_NEAR(c.record.trace.back().pose.p.x, 9.25 - 0.4, 0.05);
 }
 
 TEST(EpisodeSim, FinishingEarlyKeepsTheCurrentState) {
