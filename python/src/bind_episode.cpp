@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "convert.hpp"
@@ -60,6 +61,7 @@ class PyEpisode {
   }
 
   py::dict observation() {
+    std::lock_guard lock(mutex_);
     check_running("observation");
     observed_at_ = std::chrono::steady_clock::now();
     observed_ = true;
@@ -67,6 +69,8 @@ class PyEpisode {
   }
 
   bool step(double v, double omega) {
+    py::gil_scoped_release release;
+    std::lock_guard lock(mutex_);
     check_running("step");
     if (!std::isfinite(v) || !std::isfinite(omega))
       throw InputError("Episode.step: command must be finite, got v=" + std::to_string(v) +
@@ -81,20 +85,17 @@ class PyEpisode {
       plan.telemetry.plan_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - observed_at_).count();
     observed_ = false;
-    py::gil_scoped_release release;
     sim_->step(plan);
     return sim_->done();
   }
 
   std::shared_ptr<PyResult> result() {
+    py::gil_scoped_release release;
+    std::lock_guard lock(mutex_);
     if (!result_) {
-      EpisodeResult r;
-      {
-        py::gil_scoped_release release;
-        r = sim_->finish();
-      }
+      EpisodeResult r = sim_->finish();
       r.planner = label_;
-      result_ = std::make_shared<PyResult>(PyResult{scenario_, std::move(r)});
+      result_ = std::make_shared<PyResult>(PyResult{scenario_, std::move(r), 0.0});
     }
     return result_;
   }
@@ -118,6 +119,7 @@ class PyEpisode {
   std::shared_ptr<PyResult> result_;
   std::chrono::steady_clock::time_point observed_at_;
   bool observed_ = false;
+  std::mutex mutex_;  // one call at a time on the simulator (step runs with the GIL released)
 };
 
 py::dict scenario_summary(const Scenario& s) {

@@ -15,8 +15,8 @@ namespace occnav::py_bind {
 
 namespace py = pybind11;
 
-std::mutex& python_call_mutex() {
-  static std::mutex m;
+std::recursive_mutex& python_call_mutex() {
+  static std::recursive_mutex m;
   return m;
 }
 

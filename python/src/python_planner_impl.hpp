@@ -5,7 +5,8 @@
 
 namespace occnav::py_bind {
 
-std::mutex& python_call_mutex();
+// Recursive: a Python planner may itself run an episode with a Python planner on its thread.
+std::recursive_mutex& python_call_mutex();
 
 template <class F>
 auto with_python(F&& f) -> decltype(f()) {

@@ -37,20 +37,20 @@ def ticks_during(fn):
 
 
 def test_a_thread_runs_while_an_episode_does():
-    # control-tree on the paper's scene runs for much longer than 50 ticker turns; with the GIL
-    # held the ticker would not turn at all until the episode returned (apart from the turn in
-    # progress).
-    start = time.perf_counter()
-    during = ticks_during(lambda: occnav.run(PAPER, planner="control-tree", seed=1, steps=False))
-    elapsed = time.perf_counter() - start
-    assert elapsed > 0.1, "episode too short to tell"
-    assert during >= 20, f"only {during} ticks in {elapsed:.2f} s"
+    # With the GIL held through the C++ episode the ticker could turn only in the call's brief
+    # Python parts (the interpreter hands the GIL over every 5 ms): at most a turn or two. With it
+    # released it turns every half millisecond or so for the whole episode (control-tree on the
+    # paper's scene: well over 20 ms of C++ on any machine).
+    out = []
+    during = ticks_during(lambda: out.append(occnav.run(PAPER, planner="control-tree", seed=1, steps=False)))
+    assert out[0].wall_s > 0.02, "episode too short to tell"
+    assert during >= 5, f"only {during} ticks in {out[0].wall_s:.3f} s of C++"
 
 
 def test_a_thread_runs_while_a_sweep_does(tmp_path):
     suite = {"name": "gil", "planners": ["cmpc"], "scenarios": [{"file": str(PAPER)}], "seeds": [1, 2]}
     during = ticks_during(lambda: occnav.run_suite(suite, tmp_path / "g.db", jobs=2))
-    assert during >= 20
+    assert during >= 5
 
 
 def test_help_lists_every_planner_and_parameter():

@@ -223,3 +223,51 @@ def test_python_planner_faults_are_statuses_not_crashes(tmp_path, straight_file)
         occnav.register_planner("cmpc", PurePursuit)
     with pytest.raises(occnav.InputError):
         occnav.register_planner("bad name!", PurePursuit)
+
+
+class WithBranches(PurePursuit):
+    """Pure pursuit that also reports a straight predicted branch and one risk region."""
+
+    def plan(self, obs):
+        v, w = super().plan(obs)
+        xs = obs["x"] + np.arange(5) * 0.5
+        branch = np.column_stack([xs, np.full(5, obs["y"]), np.zeros(5)])
+        return {"v": v, "omega": w, "branches": [branch], "risk_regions": [(0, obs["x"] + 2.0, 1.0, 0.75)]}
+
+
+def test_python_plans_are_recorded_for_plotting(straight_file):
+    occnav.register_planner("pp-branches", WithBranches)
+    r = occnav.run(straight_file, planner="pp-branches", seed=1)
+    assert r.status == "ok"
+    step = r.steps[3]
+    plan = step["plan"]
+    assert plan["branches"][0]["states"].shape == (5, 3)
+    assert plan["branches"][0]["states"][0, 0] == step["pose"][0]
+    assert plan["risk_regions"].tolist() == [[0.0, step["pose"][0] + 2.0, 1.0, 0.75]]
+    # The command is the plain pure pursuit's: the extras change nothing.
+    plain = occnav.run(straight_file, planner="pp", seed=1)
+    assert np.array_equal(r.trace["v_cmd"], plain.trace["v_cmd"])
+
+
+def test_one_episode_from_two_threads_stays_consistent(straight_file):
+    env = occnav.Episode(occnav.load_scenario(straight_file))
+    errors = []
+
+    def drive():
+        try:
+            while True:
+                env.step(1.0, 0.0)
+        except occnav.InputError as e:  # the other thread ended it: "the episode is over"
+            if "the episode is over" not in str(e):
+                errors.append(e)
+
+    threads = [threading.Thread(target=drive) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    r = env.result()
+    assert r.metrics["success"] == 1.0
+    # One control step every 0.1 s whichever thread applied it.
+    assert np.allclose(np.diff(r.trace["t"][:-1]), 0.1)
