@@ -11,18 +11,22 @@ namespace occnav {
 
 namespace {
 
-constexpr std::size_t kBuiltinPlanners = 6;
+struct Registry {
+  std::deque<PlannerInfo> entries;
+  std::size_t builtin = 0;  // the first `builtin` entries are the library's own
+};
 
-std::deque<PlannerInfo>& registry_storage() {
+Registry& registry_storage() {
   // Fixed order: the paper's Table I order, then the sanity baseline; external planners follow.
-  static std::deque<PlannerInfo> registry = [] {
-    std::deque<PlannerInfo> r;
-    r.push_back(control_tree_info());
-    r.push_back(mpc_best_info());
-    r.push_back(mpc_worst_info());
-    r.push_back(cmpc0_info());
-    r.push_back(cmpc_info());
-    r.push_back(tracker_info());
+  static Registry registry = [] {
+    Registry r;
+    r.entries.push_back(control_tree_info());
+    r.entries.push_back(mpc_best_info());
+    r.entries.push_back(mpc_worst_info());
+    r.entries.push_back(cmpc0_info());
+    r.entries.push_back(cmpc_info());
+    r.entries.push_back(tracker_info());
+    r.builtin = r.entries.size();
     return r;
   }();
   return registry;
@@ -30,12 +34,12 @@ std::deque<PlannerInfo>& registry_storage() {
 
 }  // namespace
 
-const std::deque<PlannerInfo>& planner_registry() { return registry_storage(); }
+const std::deque<PlannerInfo>& planner_registry() { return registry_storage().entries; }
 
 bool is_external_planner(const std::string& name) {
-  const auto& r = registry_storage();
-  for (std::size_t i = kBuiltinPlanners; i < r.size(); ++i)
-    if (r[i].name == name) return true;
+  const Registry& r = registry_storage();
+  for (std::size_t i = r.builtin; i < r.entries.size(); ++i)
+    if (r.entries[i].name == name) return true;
   return false;
 }
 
@@ -48,14 +52,14 @@ void register_external_planner(PlannerInfo info) {
   if (!plain)
     throw InputError("planner name '" + info.name + "': must be 1-64 letters, digits, '_', '-' or '.'");
   if (!info.declare || !info.make) throw InputError("planner '" + info.name + "': needs declare and make functions");
-  auto& r = registry_storage();
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    if (r[i].name != info.name) continue;
-    if (i < kBuiltinPlanners) throw InputError("planner name '" + info.name + "' is a built-in planner");
-    r[i] = std::move(info);
+  Registry& r = registry_storage();
+  for (std::size_t i = 0; i < r.entries.size(); ++i) {
+    if (r.entries[i].name != info.name) continue;
+    if (i < r.builtin) throw InputError("planner name '" + info.name + "' is a built-in planner");
+    r.entries[i] = std::move(info);
     return;
   }
-  r.push_back(std::move(info));
+  r.entries.push_back(std::move(info));
 }
 
 const PlannerInfo& find_planner(const std::string& name) {
