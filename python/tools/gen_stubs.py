@@ -200,6 +200,11 @@ def table(source: Union[PathLike, Results, Sequence[Mapping[str, Any]]],
 '''
 
 
+def one_line(text: str) -> str:
+    """Text safe inside a stub comment or a one-line docstring."""
+    return " ".join(str(text).split()).replace('"""', "'''").replace("\\", "/")
+
+
 def class_name(planner: str) -> str:
     return "".join(part.capitalize() for part in planner.replace("_", "-").split("-")) + "Params"
 
@@ -211,10 +216,13 @@ def main(out_path: str) -> None:
     parts.append(f"PlannerName = Literal[{names}]\n")
     for info in infos:
         parts.append(f"\nclass {class_name(info['name'])}(TypedDict, total=False):")
-        parts.append(f'    """{info["paper_name"]} (`{info["name"]}`): {info["description"]}"""')
+        parts.append(f'    """{one_line(info["paper_name"])} (`{info["name"]}`): {one_line(info["description"])}"""')
         for p in info["params"]:
             unit = f" [{p['unit']}]" if p["unit"] else ""
-            parts.append(f"    {p['key']}: {KIND_TYPE[p['kind']]}  # {p['doc']}{unit}, default {p['default']!r}")
+            kind = KIND_TYPE[p["kind"]]
+            if p["kind"] == "choice":
+                kind = "Literal[" + ", ".join(repr(c) for c in p["choices"]) + "]"
+            parts.append(f"    {p['key']}: {kind}  # {one_line(p['doc'])}{unit}, default {p['default']!r}")
         if not info["params"]:
             parts.append("    pass")
     union = " | ".join(class_name(i["name"]) for i in infos)
