@@ -187,7 +187,8 @@ void bind_sweep(py::module_& m) {
               progress(d);
             } catch (py::error_already_set& e) {
               stop = true;  // a failing callback stops the sweep; the episodes done are kept
-              PyErr_WarnEx(PyExc_RuntimeWarning, (std::string("sweep progress callback failed: ") + e.what()).c_str(), 1);
+              const std::string text = std::string("sweep progress callback failed: ") + e.what();
+              if (PyErr_WarnEx(PyExc_RuntimeWarning, text.c_str(), 1) < 0) PyErr_Clear();  // warnings as errors
             }
           });
         };

@@ -111,9 +111,15 @@ def test_four_case_sweep(tmp_path, straight_file):
         "grid": {"planner.speed": [1.0, 1.5]},
     }
     db = tmp_path / "pp.db"
-    summary = occnav.run_suite(suite, db, jobs=2)
+    seen = []
+    summary = occnav.run_suite(suite, db, jobs=2, progress=lambda p: seen.append(p["done"]))
     assert summary["cases"] == 4 and summary["ran"] == 4 and summary["failed"] == 0
-    rows = occnav.open_results(db).rows()
+    assert seen == [1, 2, 3, 4]  # called after every episode, one at a time
+    results = occnav.open_results(db)
+    cols = results.arrays()
+    assert cols["time_to_goal"].dtype == np.float64 and len(cols["time_to_goal"]) == 4
+    assert sorted(cols["seed"].tolist()) == [1, 1, 2, 2]
+    rows = results.rows()
     assert len(rows) == 4 and all(r["status"] == "ok" and r["planner"] == "pp" for r in rows)
     sc = occnav.load_scenario(straight_file)
     for row in rows:
@@ -271,3 +277,15 @@ def test_one_episode_from_two_threads_stays_consistent(straight_file):
     assert r.metrics["success"] == 1.0
     # One control step every 0.1 s whichever thread applied it.
     assert np.allclose(np.diff(r.trace["t"][:-1]), 0.1)
+
+
+def test_a_failing_progress_callback_stops_the_sweep(tmp_path, straight_file):
+    suite = {"name": "cb", "planners": ["pp"], "scenarios": [{"file": str(straight_file)}], "seeds": [1, 2, 3, 4]}
+
+    def boom(p):
+        raise RuntimeError("callback broke")
+
+    with pytest.warns(RuntimeWarning, match="callback broke"):
+        summary = occnav.run_suite(suite, tmp_path / "cb.db", jobs=1, progress=boom)
+    assert summary["interrupted"] and summary["ran"] < 4
+    assert len(occnav.open_results(tmp_path / "cb.db").rows()) == summary["ran"]
