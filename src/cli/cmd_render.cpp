@@ -5,6 +5,8 @@
 // it: PNG snapshots (paper Fig. 3 style), an ffmpeg video, and with several result folders the
 // paper's Fig. 4 (longitudinal and lateral velocity of each planner, hidden movers marked).
 // Exit 2 when rendering is unavailable (no OSMesa, no ffmpeg, no gnuplot) or an input is bad.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/snapshot.hpp"
@@ -40,7 +43,14 @@ struct RenderArgs {
   double fps = 10.0;
   std::string velocity_png;
   std::string velocity_vector;
+  bool force = false;
 };
+
+std::string fmt_time(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
+}
 
 json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -114,20 +124,49 @@ LoadedEpisode load_episode(const fs::path& dir, const std::string& scenario_over
     if (!fs::exists(scenario_file) && fs::exists(dir / scenario_file)) scenario_file = (dir / scenario_file).string();
   }
   e.scenario = load_scenario_file(scenario_file);
-  e.label = result.value("/planner/paper_name"_json_pointer, std::string());
-  if (e.label.empty()) e.label = result.value("/planner/name"_json_pointer, dir.filename().string());
-  for (const json& je : result.value("events", json::array())) {
-    EpisodeEvent ev;
-    ev.t = je.at("t").get<double>();
-    ev.kind = event_kind(je.at("kind").get<std::string>(), dir / "result.json");
-    ev.obstacle = je.value("obstacle", -1);
-    ev.detail = je.value("detail", std::string());
-    e.record.events.push_back(ev);
+  const std::string result_file = (dir / "result.json").string();
+  try {
+    // The episode must be of this scenario: a result of another one would be drawn on the
+    // wrong obstacles (and its obstacle indices could point past this scenario's).
+    const std::string recorded = result.at("scenario").at("name").get<std::string>();
+    if (recorded != e.scenario.name)
+      throw InputError("'" + result_file + "' is an episode of scenario '" + recorded + "', but the scenario file '" +
+                       scenario_file + "' is '" + e.scenario.name + "'; give the matching --scenario");
+    if (result.at("scenario").contains("obstacles") &&
+        result.at("scenario").at("obstacles").get<std::size_t>() != e.scenario.obstacles.size())
+      throw InputError("'" + result_file + "' records " + result.at("scenario").at("obstacles").dump() +
+                       " obstacles, but the scenario file '" + scenario_file + "' has " +
+                       std::to_string(e.scenario.obstacles.size()) + "; give the matching --scenario");
+    e.label = result.value("/planner/paper_name"_json_pointer, std::string());
+    if (e.label.empty()) e.label = result.value("/planner/name"_json_pointer, dir.filename().string());
+    for (const json& je : result.value("events", json::array())) {
+      EpisodeEvent ev;
+      ev.t = je.at("t").get<double>();
+      ev.kind = event_kind(je.at("kind").get<std::string>(), dir / "result.json");
+      ev.obstacle = je.value("obstacle", -1);
+      if (ev.obstacle < -1 || ev.obstacle >= static_cast<int>(e.scenario.obstacles.size()))
+        throw InputError("'" + result_file + "': event obstacle index " + std::to_string(ev.obstacle) +
+                         " is not an obstacle of the scenario");
+      ev.detail = je.value("detail", std::string());
+      e.record.events.push_back(ev);
+    }
+  } catch (const json::exception& ex) {
+    throw InputError("'" + result_file + "' is malformed: " + ex.what());
   }
   if (need_steps) {
+    const std::string steps_file = (dir / "steps.json").string();
     if (!fs::exists(dir / "steps.json"))
       throw InputError("'" + dir.string() + "' has no steps.json (written by `occnav run`)");
-    e.record.steps = steps_from_json(read_json(dir / "steps.json"));
+    try {
+      e.record.steps = steps_from_json(read_json(dir / "steps.json"));
+    } catch (const InputError& ex) {
+      throw InputError("'" + steps_file + "': " + ex.what());
+    }
+    for (std::size_t i = 0; i < e.record.steps.size(); ++i)
+      if (e.record.steps[i].obstacles.size() != e.scenario.obstacles.size())
+        throw InputError("'" + steps_file + "': step " + std::to_string(i) + " records " +
+                         std::to_string(e.record.steps[i].obstacles.size()) + " obstacles, the scenario has " +
+                         std::to_string(e.scenario.obstacles.size()));
   }
   return e;
 }
@@ -135,14 +174,20 @@ LoadedEpisode load_episode(const fs::path& dir, const std::string& scenario_over
 RenderOptions render_options(const RenderArgs& a) {
   RenderOptions o;
   parse_image_size(a.size, o.width, o.height);
+  // Declared ranges: 1 cm to 100 km across the image (drawing cost depends on the image size
+  // only, but a view narrower than a centimetre shows nothing of a car).
+  if (!(a.extent >= 0.01 && a.extent <= 1e5))
+    throw InputError("bad --extent " + std::to_string(a.extent) + ": expected metres in [0.01, 100000]");
   o.follow_extent = a.extent;
   o.legend = !a.no_legend;
   if (!a.view.empty()) {
     double x = 0, y = 0, w = 0;
     char c1 = 0, c2 = 0;
     std::stringstream ss(a.view);
-    if (!(ss >> x >> c1 >> y >> c2 >> w) || c1 != ',' || c2 != ',' || !(w > 0.0) || !ss.eof())
-      throw InputError("bad --view '" + a.view + "': expected X,Y,WIDTH in metres, e.g. 10,0,14");
+    if (!(ss >> x >> c1 >> y >> c2 >> w) || c1 != ',' || c2 != ',' || !ss.eof() || !(w >= 0.01 && w <= 1e5) ||
+        !(std::abs(x) <= kMaxRecordedMagnitude) || !(std::abs(y) <= kMaxRecordedMagnitude))
+      throw InputError("bad --view '" + a.view +
+                       "': expected X,Y,WIDTH in metres (|X|, |Y| ≤ 1e9, WIDTH in [0.01, 100000]), e.g. 10,0,14");
     o.view = ViewWindow{{x, y}, w};
   }
   return o;
@@ -153,6 +198,29 @@ int run(const RenderArgs& a) {
   const bool figure = !a.velocity_png.empty() || !a.velocity_vector.empty();
   if (a.dirs.size() > 1 && !figure)
     throw InputError("several result folders are only for --velocity-figure; snapshots take one folder");
+  // Snapshots are drawn when asked for (--times, --events) or when nothing else is.
+  const bool want_snapshots = !a.times.empty() || a.events || (!figure && a.video.empty());
+  const std::string snapshot_dir = a.out.empty() ? (fs::path(a.dirs.front()) / "snapshots").string() : a.out;
+
+  // Outputs: none replaced without --force, none equal to an input.
+  std::vector<std::string> inputs;
+  for (const std::string& d : a.dirs)
+    for (const char* f : {"result.json", "trace.csv", "steps.json"}) inputs.push_back((fs::path(d) / f).string());
+  inputs.insert(inputs.end(), a.dirs.begin(), a.dirs.end());
+  if (!a.scenario.empty()) inputs.push_back(a.scenario);
+  for (const auto& [path, option] : std::vector<std::pair<std::string, std::string>>{
+           {a.velocity_png, "--velocity-figure"}, {a.velocity_vector, "--velocity-vector"}, {a.video, "--video"}}) {
+    if (path.empty()) continue;
+    if (fs::is_directory(path)) throw InputError(option + " '" + path + "' is a folder; give a file name");
+    check_replace(path, a.force, option);
+    check_not_an_input(path, inputs, option);
+  }
+  if (want_snapshots) {
+    check_replace(snapshot_dir, a.force, "--out");
+    check_not_an_input(snapshot_dir, inputs, "--out");
+    if (fs::exists(snapshot_dir) && !fs::is_directory(snapshot_dir))
+      throw InputError("--out '" + snapshot_dir + "' exists and is not a folder");
+  }
 
   // Fig. 4: one curve per folder, hidden movers as first seen in the first folder's episode.
   if (figure) {
@@ -192,15 +260,25 @@ int run(const RenderArgs& a) {
 
   SnapshotOptions so;
   so.render = ro;
-  so.out_dir = a.out.empty() ? (fs::path(a.dirs.front()) / "snapshots").string() : a.out;
   if (!a.times.empty()) so.times = parse_time_list(a.times);
+  const double t_end = e.record.steps.back().t;
+  for (double t : so.times)
+    if (t < 0.0 || t > t_end + 1e-9)
+      throw InputError("--times: " + fmt_time(t) + " s is outside the recorded episode (0 to " + fmt_time(t_end) + " s)");
   so.events = a.events || a.times.empty();  // default: the event moments
   if (so.times.empty() && event_snapshot_times(e.scenario, e.record).empty()) {
     std::cout << "no events recorded; rendering the last step\n";
-    so.times = {e.record.steps.back().t};
+    so.times = {t_end};
   }
-  for (const SnapshotFile& f : render_snapshots(e.scenario, e.record, so))
+  // Drawn into a staging folder beside the target, swapped in when every file is there.
+  StagedFolder stage(snapshot_dir, "render");
+  so.out_dir = stage.path();
+  std::vector<SnapshotFile> files = render_snapshots(e.scenario, e.record, so);
+  stage.commit_folder();
+  for (SnapshotFile& f : files) {
+    f.path = (fs::path(snapshot_dir) / fs::path(f.path).filename()).string();
     std::cout << f.path << "  (" << f.reason << ")\n";
+  }
   return 0;
 }
 
@@ -231,6 +309,8 @@ Command make_render_command() {
             sub->add_option("--velocity-figure", a->velocity_png,
                             "Write Fig. 4 (velocity vs time, one curve per result folder) as PNG");
             sub->add_option("--velocity-vector", a->velocity_vector, "Write Fig. 4 as SVG or PDF");
+            sub->add_flag("--force", a->force,
+                          "Replace existing outputs (figure files, video, a non-empty snapshot folder)");
             return [a] { return run(*a); };
           }};
 }

@@ -1,6 +1,7 @@
 // `occnav run SCENARIO --planner NAME [--set planner.KEY=VALUE]... [--seed N] [--out DIR] [--force]`
 // Runs one episode and writes result.json, trace.csv and steps.json into DIR. Every input is
 // checked before anything is written; a collision is a result (exit 0).
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -8,7 +9,9 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "signals.hpp"
 #include "commands.hpp"
+#include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/planning/registry.hpp"
 #include "occnav/render/snapshot.hpp"
@@ -41,6 +44,11 @@ int run(const RunOptions& o) {
   resolve_params(eo.planner, scenario, eo.overrides);
   std::string name = scenario.name;
   if (name.empty()) name = std::filesystem::path(o.scenario).stem().string();
+  // The default folder is built from the scenario's name: only safe characters reach the path
+  // (a name such as "../x" must not climb out of out/).
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  if (!name.empty() && name.front() == '.') name.front() = '_';
   const std::uint64_t seed = eo.seed.value_or(scenario.seed);
   const std::string out = o.out.empty() ? "out/" + name + "-" + eo.planner + "-" + std::to_string(seed) : o.out;
   check_output_dir(out, o.force);
@@ -54,20 +62,33 @@ int run(const RunOptions& o) {
 #endif
   }
 
-  // Run, then write the three files (each atomically).
+  // Run (SIGINT/SIGTERM stop it at the next control step, and nothing is written), then build
+  // the complete output in a staging folder beside DIR and swap it in last: a failure (a full
+  // disk, a renderer error) leaves an older run's files as they were.
+  const CancelScope cancel;
+  eo.cancel = &cancel.flag();
   const EpisodeResult result = run_episode(scenario, eo);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw InputError("cannot create output folder '" + out + "': " + ec.message());
-  const std::filesystem::path dir(out);
-  write_file_atomic((dir / "result.json").string(), result_to_json(result, scenario).dump(2) + "\n");
-  write_file_atomic((dir / "trace.csv").string(), trace_to_csv(result.record));
-  write_file_atomic((dir / "steps.json").string(), steps_to_json(result.record).dump() + "\n");
-  if (!o.snapshots.empty()) {
-    // Drawn from the recorded steps after the run, so snapshots never change the episode.
-    snap.out_dir = (dir / "snapshots").string();
-    for (const SnapshotFile& f : render_snapshots(scenario, result.record, snap))
-      std::cerr << "snapshot " << f.path << " (" << f.reason << ")\n";
+  if (cancel.requested()) {
+    std::cerr << "occnav: run interrupted; nothing written\n";
+    return 130;
+  }
+  {
+    StagedFolder stage(out, "run");
+    const std::filesystem::path dir(stage.path());
+    write_file_atomic((dir / "result.json").string(), result_to_json(result, scenario).dump(2) + "\n");
+    write_file_atomic((dir / "trace.csv").string(), trace_to_csv(result.record));
+    write_file_atomic((dir / "steps.json").string(), steps_to_json(result.record).dump() + "\n");
+    std::vector<SnapshotFile> files;
+    if (!o.snapshots.empty()) {
+      // Drawn from the recorded steps after the run, so snapshots never change the episode.
+      snap.out_dir = (dir / "snapshots").string();
+      files = render_snapshots(scenario, result.record, snap);
+    }
+    const SignalsHeld held;  // the swap itself is not interrupted half-way
+    stage.commit_entries({"result.json", "trace.csv", "steps.json", "snapshots"});
+    for (const SnapshotFile& f : files)
+      std::cerr << "snapshot " << (std::filesystem::path(out) / "snapshots" / std::filesystem::path(f.path).filename()).string()
+                << " (" << f.reason << ")\n";
   }
   std::cout << summary_line(result) << " -> " << out << "\n";
   return 0;

@@ -12,14 +12,12 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "signals.hpp"
 #include "occnav/sweep/sweep.hpp"
 
 namespace occnav::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
 
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
@@ -78,7 +76,8 @@ int sweep(const SweepArgs& a) {
   so.jobs = a.jobs;
   so.shard = Shard::parse(a.shard);
   so.retry_failed = a.retry_failed;
-  so.stop = &g_stop;
+  const CancelScope cancel;  // first SIGINT/SIGTERM: stop at the next control step; second: at once
+  so.stop = &cancel.flag();
   if (!a.quiet) so.on_progress = make_progress_printer("sweep " + suite.name);
   const auto cases = expand_suite(suite);
   const std::string dir = a.out.empty() ? "sweeps/" + suite.name : a.out;
@@ -90,11 +89,7 @@ int sweep(const SweepArgs& a) {
                                                    std::to_string(so.shard.count)
                                              : std::string()) +
                          ".db";
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const SweepSummary s = run_sweep(suite, cases, db, so);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   std::printf("suite %s: %zu cases, %zu in shard %s, %zu already done, %zu run (%zu failed) in %.1f s\nresults: %s\n",
               suite.name.c_str(), s.cases, s.in_shard, so.shard.text().c_str(), s.skipped, s.ran, s.failed, s.elapsed_s,
               db.c_str());

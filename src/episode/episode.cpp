@@ -166,6 +166,10 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
         result.status = "error: wall-clock limit";
         stop_reason = "wall clock";
       }
+      else if (options.cancel && on_control_step && options.cancel->load()) {
+        result.status = "error: interrupted";
+        stop_reason = "interrupted";
+      }
       if (!stop_reason.empty()) {
         TraceRow row = make_row(t, on_control_step);
         row.planned = false;

@@ -229,11 +229,38 @@ json steps_to_json(const EpisodeRecord& record) {
     steps.push_back({{"t", s.t}, {"pose", pose(s.pose)}, {"v", s.v}, {"steer", s.steer}, {"velocity", vec(s.velocity)},
                      {"obstacles", obstacles}, {"plan", plan_to_json(s.plan)}});
   }
-  return {{"format", "occnav-steps-1"}, {"steps", steps}};
+  return {{"format", kStepsFormat}, {"steps", steps}};
 }
 
+namespace {
+
+// Every number of a recorded-steps document is finite and within ±1e9 (metres, seconds, ms):
+// anything else cannot come from an episode and would make drawing it unbounded.
+void check_step_numbers(const json& j, const std::string& at) {
+  if (j.is_number()) {
+    const double x = j.get<double>();
+    if (!std::isfinite(x) || std::abs(x) > kMaxRecordedMagnitude)
+      throw InputError("key '" + at + "': value " + j.dump() + " is out of range (|x| ≤ 1e9)");
+  } else if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) check_step_numbers(v, at + "." + k);
+  } else if (j.is_array()) {
+    std::size_t i = 0;
+    for (const auto& v : j) check_step_numbers(v, at + "[" + std::to_string(i++) + "]");
+  }
+}
+
+}  // namespace
+
 std::vector<RecordedStep> steps_from_json(const json& j) {
-  const json& steps = j.is_object() ? j.at("steps") : j;
+  if (!j.is_object() || !j.contains("format") || !j.at("format").is_string())
+    throw InputError("malformed steps file: expected an object with \"format\": \"" + std::string(kStepsFormat) + "\"");
+  if (j.at("format").get<std::string>() != kStepsFormat)
+    throw InputError("steps file format " + j.at("format").dump() + " is not supported (this occnav reads \"" +
+                     kStepsFormat + "\")");
+  if (!j.contains("steps") || !j.at("steps").is_array())
+    throw InputError("malformed steps file: key 'steps': expected a list");
+  const json& steps = j.at("steps");
+  check_step_numbers(steps, "steps");
   std::vector<RecordedStep> out;
   out.reserve(steps.size());
   try {
@@ -250,8 +277,12 @@ std::vector<RecordedStep> steps_from_json(const json& j) {
       out.push_back(std::move(s));
     }
   } catch (const json::exception& e) {
-    throw InputError(std::string("malformed steps file: ") + e.what());
+    throw InputError("malformed steps file (step " + std::to_string(out.size()) + "): " + e.what());
   }
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (!(out[i].t >= out[i - 1].t))
+      throw InputError("malformed steps file: step " + std::to_string(i) + " has time " + std::to_string(out[i].t) +
+                       " before the previous step's");
   return out;
 }
 
@@ -271,6 +302,14 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     std::remove(tmp.c_str());
     throw InputError("cannot write '" + path + "': rename failed");
   }
+}
+
+void install_file_atomic(const std::string& from, const std::string& to) {
+  std::ifstream in(from, std::ios::binary);
+  if (!in) throw InputError("cannot read the finished output '" + from + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  write_file_atomic(to, ss.str());
 }
 
 }  // namespace occnav

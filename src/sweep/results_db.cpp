@@ -2,7 +2,14 @@
 
 #include <sqlite3.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -33,12 +40,39 @@ std::string quote_ident(const std::string& s) {
   return q + "\"";
 }
 
+// An SQLite failure as an exception: faults of the file (not a database, corrupt, truncated,
+// locked, read-only, disk full, unreadable) are the input's, InputError naming the file; the rest
+// are internal.
+[[noreturn]] void fail(sqlite3* db, int rc, const std::string& what) {
+  const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
+  const std::string name = file && *file ? file : "results database";
+  const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  switch (rc & 0xff) {
+    case SQLITE_NOTADB:
+    case SQLITE_CORRUPT:
+      throw InputError(name + ": not a readable results database (" + msg + ")");
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+      throw InputError(name + ": locked by another process (" + msg + ")");
+    case SQLITE_FULL:
+      throw InputError(name + ": cannot write, the disk is full (" + msg + ")");
+    case SQLITE_READONLY:
+    case SQLITE_PERM:
+    case SQLITE_CANTOPEN:
+    case SQLITE_IOERR:
+    case SQLITE_AUTH:
+      throw InputError(name + ": cannot access the database (" + msg + ")");
+    default:
+      throw InternalError("sqlite: " + msg + " (" + name + ") in: " + what);
+  }
+}
+
 // Statement wrapper that finalises itself.
 class Stmt {
  public:
   Stmt(sqlite3* db, const std::string& sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
-      throw InternalError("sqlite prepare failed: " + std::string(sqlite3_errmsg(db)) + " in: " + sql);
+    const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr);
+    if (rc != SQLITE_OK) fail(db, sqlite3_extended_errcode(db), sql);
   }
   ~Stmt() { sqlite3_finalize(s_); }
   Stmt(const Stmt&) = delete;
@@ -53,7 +87,7 @@ class Stmt {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InternalError("sqlite step failed: " + std::string(sqlite3_errmsg(db_)));
+    fail(db_, sqlite3_extended_errcode(db_), sqlite3_sql(s_) ? sqlite3_sql(s_) : "");
   }
   std::string text(int i) const {
     const unsigned char* t = sqlite3_column_text(s_, i);
@@ -75,15 +109,17 @@ class Stmt {
 void exec(sqlite3* db, const std::string& sql) {
   char* err = nullptr;
   if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : "unknown";
     sqlite3_free(err);
-    throw InternalError("sqlite: " + msg + " in: " + sql);
+    fail(db, sqlite3_extended_errcode(db), sql);
   }
 }
 
-sqlite3* open_db(const std::string& path, bool create) {
+// Read-write (created when `create`) for sweeps and merges; read-only for readers, so `table`,
+// `check` and `merge` inputs work on read-only media.
+sqlite3* open_db(const std::string& path, bool create, bool read_only = false) {
   sqlite3* db = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_FULLMUTEX | (create ? SQLITE_OPEN_CREATE : 0);
+  const int flags = (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0)) |
+                    SQLITE_OPEN_FULLMUTEX;
   if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
     sqlite3_close(db);
@@ -91,6 +127,19 @@ sqlite3* open_db(const std::string& path, bool create) {
   }
   sqlite3_busy_timeout(db, 10000);
   return db;
+}
+
+// A file that is not empty and does not start with SQLite's header is not a database at all
+// (a text file given by mistake): refused before SQLite touches it.
+void check_sqlite_header(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return;  // open_db reports it
+  char head[16] = {0};
+  const std::size_t n = std::fread(head, 1, sizeof head, f);
+  std::fclose(f);
+  if (n == 0) return;
+  if (n < sizeof head || std::memcmp(head, "SQLite format 3", 16) != 0)
+    throw InputError(path + ": not an SQLite database (and so not an occnav results database)");
 }
 
 bool has_table(sqlite3* db, const std::string& name) {
@@ -174,15 +223,23 @@ ResultsDb ResultsDb::open_for_suite(const std::string& path, const std::string& 
                                     const std::string& suite_hash, std::size_t case_count) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a results database");
-  const bool existed = fs::exists(path, ec);
+  const bool existed = fs::exists(path, ec) && fs::file_size(path, ec) > 0;
+  if (existed) check_sqlite_header(path);
   ResultsDb db(open_db(path, true), path);
-  // WAL: readers do not block the writer; with synchronous=NORMAL a committed episode survives a
-  // killed process (only a power loss can drop the last commits).
+  // Anything in an existing file that is not occnav's schema: refused, never added to.
+  if (existed && !has_table(db.db_, "meta")) {
+    Stmt any(db.db_, "SELECT name FROM sqlite_master WHERE type='table' LIMIT 1");
+    if (any.step())
+      throw InputError(path + ": an SQLite database that is not occnav's (it has a table '" + any.text(0) +
+                       "' and no occnav meta table); refusing to add to it, use another --out");
+  }
+  if (existed && has_table(db.db_, "meta") && db.meta("format") != kFormat)
+    throw InputError(path + ": not an occnav results database (format '" + db.meta("format") + "')");
+  // WAL while the sweep runs: readers do not block the writer; with synchronous=NORMAL a
+  // committed episode survives a killed process (only a power loss can drop the last commits).
   exec(db.db_, "PRAGMA journal_mode=WAL");
   exec(db.db_, "PRAGMA synchronous=NORMAL");
   if (!existed || !has_table(db.db_, "meta")) {
-    if (existed && has_table(db.db_, "episodes"))
-      throw InputError(path + ": not an occnav results database (no meta table)");
     create_schema(db.db_, suite_name, suite_hash, case_count);
     return db;
   }
@@ -197,10 +254,52 @@ ResultsDb ResultsDb::open_for_suite(const std::string& path, const std::string& 
 ResultsDb ResultsDb::open_existing(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such results database");
-  ResultsDb db(open_db(path, false), path);
+  if (fs::file_size(path, ec) == 0) throw InputError(path + ": an empty file, not a results database");
+  check_sqlite_header(path);
+  ResultsDb db(open_db(path, false, true), path);
   if (!has_table(db.db_, "meta") || db.meta("format") != kFormat)
     throw InputError(path + ": not an occnav results database");
+  if (!has_table(db.db_, "episodes") || !has_table(db.db_, "experiment"))
+    throw InputError(path + ": not a complete occnav results database (a table is missing)");
+  // Reading every page once finds a truncated or corrupt file here, as bad input.
+  Stmt check(db.db_, "PRAGMA quick_check");
+  if (check.step() && check.text(0) != "ok")
+    throw InputError(path + ": the results database is damaged (" + check.text(0) + ")");
   return db;
+}
+
+void ResultsDb::finish_writing() {
+  std::lock_guard lock(*mutex_);
+  exec(db_, "PRAGMA journal_mode=DELETE");
+}
+
+DatabaseLock::DatabaseLock(const std::string& db_path) : path_(db_path + ".lock") {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw InputError(db_path + ": cannot create the lock file '" + path_ + "': " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char buf[512] = {0};
+    const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("another process");
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    throw InputError(db_path + ": in use by another sweep (" + holder +
+                     "); wait for it to finish or give another --out");
+  }
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  const std::string who = "pid " + std::to_string(static_cast<long>(::getpid())) + " on " + host + " since " + utc_now() + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, who.data(), who.size(), 0) < 0) {
+    // The lock is held all the same; only the holder's description is missing.
+  }
+}
+
+DatabaseLock::~DatabaseLock() {
+  if (fd_ >= 0) {
+    ::unlink(path_.c_str());
+    ::close(fd_);
+  }
 }
 
 std::string ResultsDb::meta(const std::string& key) const {
@@ -358,16 +457,24 @@ std::size_t merge_databases(const std::string& out, const std::vector<std::strin
                        "); refusing to merge different suites");
     }
   }
-  if (fs::exists(out, ec)) {
-    if (!force) throw InputError("merge: " + out + " exists (use --force to replace it)");
-    fs::remove(out, ec);
-    fs::remove(out + "-wal", ec);
-    fs::remove(out + "-shm", ec);
-  }
-  // Build into a temporary file, then rename, so a failed merge leaves nothing half-written.
-  const std::string tmp = out + ".tmp-merge";
+  const bool replacing = fs::exists(out, ec);
+  if (replacing && !force) throw InputError("merge: " + out + " exists (use --force to replace it)");
+  if (replacing && fs::is_directory(out, ec)) throw InputError("merge: " + out + " is a folder");
+  // Build the complete merged database aside, then rename it over OUT: a failure (a bad input,
+  // a full disk, a signal) leaves an existing OUT as it was and removes the temporary file.
+  const std::string tmp = out + ".tmp.merge-" + std::to_string(static_cast<long>(::getpid()));
+  struct Cleanup {
+    std::string path;
+    bool keep = false;
+    ~Cleanup() {
+      if (keep) return;
+      std::error_code e;
+      for (const char* suffix : {"", "-journal", "-wal", "-shm"}) fs::remove(path + suffix, e);
+    }
+  } cleanup{tmp};
   fs::remove(tmp, ec);
   std::size_t total = 0;
+  std::set<std::string> ids;
   {
     ResultsDb dst = ResultsDb::open_for_suite(tmp, name, hash, cases);
     exec(dst.db_, "PRAGMA journal_mode=DELETE");
@@ -377,6 +484,7 @@ std::size_t merge_databases(const std::string& out, const std::vector<std::strin
       for (const auto& row : src.episodes()) {
         (void)dst_cols;
         dst.insert(row);
+        ids.insert(row.case_id);
       }
       for (const auto& e : src.experiments()) {
         Stmt s(dst.db_,
@@ -393,8 +501,21 @@ std::size_t merge_databases(const std::string& out, const std::vector<std::strin
     }
     total = dst.episodes().size();
   }
+  if (replacing) {
+    // An old OUT still in WAL mode keeps part of its content in OUT-wal, which must not be
+    // replayed into the new file: fold it into OUT first (OUT stays complete until the rename).
+    std::error_code e;
+    if (fs::exists(out + "-wal", e)) {
+      ResultsDb old(open_db(out, false), out);
+      exec(old.db_, "PRAGMA journal_mode=DELETE");
+    }
+  }
   fs::rename(tmp, out, ec);
   if (ec) throw InputError("merge: cannot write " + out + ": " + ec.message());
+  cleanup.keep = true;
+  if (cases && ids.size() < cases)
+    std::fprintf(stderr, "occnav: warning: merge: %s holds %zu of the suite's %zu cases (a shard missing or "
+                         "unfinished?)\n", out.c_str(), ids.size(), cases);
   return total;
 }
 

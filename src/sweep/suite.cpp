@@ -111,7 +111,19 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
                    "wall_clock_limit"});
   Suite suite;
   suite.file = file_name;
-  suite.name = root.require("name").as_string(128);
+  {
+    // The name becomes a folder and a file name (sweeps/<name>/<name>.db): letters, digits, '.',
+    // '_' and '-', not starting with '.', so it can never climb out of --out or hide.
+    const YamlValue name_v = root.require("name");
+    suite.name = name_v.as_string(128);
+    const bool safe = !suite.name.empty() && suite.name.front() != '.' && suite.name.front() != '-' &&
+                      suite.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") ==
+                          std::string::npos;
+    if (!safe)
+      name_v.fail("suite name '" + suite.name +
+                  "' must be letters, digits, '.', '_' and '-' only, not starting with '.' or '-' (it names the "
+                  "results folder and database)");
+  }
   const fs::path base = fs::path(file_name).parent_path();
 
   // Planners: names checked against the registry when expanded (so a suite can be read before

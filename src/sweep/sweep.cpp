@@ -153,6 +153,8 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
                        const SweepOptions& options) {
   const auto t0 = Clock::now();
   const std::string hash = suite_hash(cases);
+  // One sweep per database: a second one is refused (naming the holder) before anything runs.
+  const DatabaseLock lock(db_path);
   ResultsDb db = ResultsDb::open_for_suite(db_path, suite.name, hash, cases.size());
 
   // This shard's cases, minus the finished ones.
@@ -206,9 +208,19 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
       eo.overrides = c.overrides;
       eo.seed = c.seed;
       eo.wall_clock_limit_s = c.wall_clock_limit_s;
+      eo.cancel = options.stop;  // a signal stops in-flight episodes at their next control step
       const EpisodeResult r = episode(*c.scenario, eo);
+      if (options.stop && options.stop->load()) {
+        // Cut short by the signal: not stored, so the resumed sweep runs it whole.
+        interrupted = true;
+        return;
+      }
       row = make_row(c, r, std::chrono::duration<double>(Clock::now() - e0).count(), started_at);
     } catch (const std::exception& e) {
+      if (options.stop && options.stop->load()) {
+        interrupted = true;
+        return;
+      }
       row = make_failed_row(c, std::string("exception: ") + e.what(),
                             std::chrono::duration<double>(Clock::now() - e0).count(), started_at);
     } catch (...) {
@@ -240,6 +252,8 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
   db.end_experiment(experiment, utc_now(),
                     {{"ran", summary.ran}, {"failed", summary.failed}, {"skipped", summary.skipped},
                      {"interrupted", summary.interrupted}, {"elapsed_s", summary.elapsed_s}});
+  // Out of WAL mode: the database is one self-contained file again, readable on read-only media.
+  db.finish_writing();
   return summary;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -32,6 +33,9 @@ struct EpisodeOptions {
   double stall_time = 10.0;            // s
   double stall_speed = 0.05;           // m/s
   double wall_clock_limit_s = 0.0;     // 0: none; else the episode stops with an error status
+  // When set and true, the episode stops at the next control step with status
+  // "error: interrupted" (a signal handler sets it); may be null.
+  const std::atomic<bool>* cancel = nullptr;
   // Called after every control step (for progress, live snapshots); may be empty.
   std::function<void(const RecordedStep&)> on_step;
   // Called right before every plan() call with the Observation the planner is given (for

@@ -16,10 +16,17 @@ nlohmann::json build_info();
 nlohmann::json result_to_json(const EpisodeResult& r, const Scenario& scenario);
 // trace.csv content (header line first).
 std::string trace_to_csv(const EpisodeRecord& record);
-// Recorded steps (for `occnav render`) as JSON, and back.
+// Recorded steps (for `occnav render`) as JSON, and back. Reading checks the format version
+// ("occnav-steps-1"), the shape of every entry, that every number is finite and within ±1e9 and
+// that times do not decrease; InputError (naming the step and key) otherwise.
+inline constexpr const char* kStepsFormat = "occnav-steps-1";
+inline constexpr double kMaxRecordedMagnitude = 1e9;
 nlohmann::json steps_to_json(const EpisodeRecord& record);
 std::vector<RecordedStep> steps_from_json(const nlohmann::json& j);
 // Writes `content` to `path` atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::string& path, const std::string& content);
+// Copies the finished file `from` to `to` the same way (a temporary beside `to`, then a rename):
+// `to` is either its old content or the complete new one, never a partial file.
+void install_file_atomic(const std::string& from, const std::string& to);
 
 }  // namespace occnav

@@ -52,7 +52,8 @@ class ResultsDb {
   // InputError when it exists but belongs to another suite (or is not an occnav database).
   static ResultsDb open_for_suite(const std::string& path, const std::string& suite_name,
                                   const std::string& suite_hash, std::size_t case_count);
-  // Opens an existing database to read (InputError when missing or not an occnav database).
+  // Opens an existing database to read, read-only (InputError naming the file when missing,
+// empty, not SQLite, not occnav's, truncated or damaged).
   static ResultsDb open_existing(const std::string& path);
 
   ResultsDb(ResultsDb&&) noexcept;
@@ -79,6 +80,8 @@ class ResultsDb {
   nlohmann::json experiments() const;
   // The metric columns, in table order.
   std::vector<std::string> metric_columns() const;
+  // Leaves WAL mode (checkpoints, removes the -wal and -shm files): called when a sweep ends.
+  void finish_writing();
 
  private:
   friend std::size_t merge_databases(const std::string&, const std::vector<std::string>&, bool);
@@ -89,8 +92,25 @@ class ResultsDb {
   std::unique_ptr<std::mutex> mutex_;
 };
 
-// Merges shard databases into `out` (created; InputError when it exists unless `force`).
-// Refuses inputs of different suites. Returns the number of episodes in the merged database.
+// The exclusive right to sweep into one database: an flock on "<db>.lock" holding who has it
+// (pid, host, start time). A second holder gets an InputError naming the first. Released (and
+// the lock file removed) on destruction; a killed holder releases it with its process.
+class DatabaseLock {
+ public:
+  explicit DatabaseLock(const std::string& db_path);
+  ~DatabaseLock();
+  DatabaseLock(const DatabaseLock&) = delete;
+  DatabaseLock& operator=(const DatabaseLock&) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// Merges shard databases into `out` (created; InputError when it exists unless `force`, and
+// then built aside and renamed over it last). Refuses inputs of different suites; warns on
+// stderr when the merged database holds fewer cases than the suite has. Returns the number of
+// episodes in the merged database.
 std::size_t merge_databases(const std::string& out, const std::vector<std::string>& inputs, bool force);
 
 // Current time as ISO 8601 UTC ("2025-01-31T12:34:56Z").

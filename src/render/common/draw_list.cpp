@@ -16,6 +16,30 @@ int circle_segments(double r) {
   return std::clamp(static_cast<int>(std::ceil(n)), 16, 256);
 }
 
+// Clips the segment a–b to the box [lo, hi] (Liang–Barsky); false when nothing of it is inside or
+// a point is not finite.
+bool clip_segment(Vec2& a, Vec2& b, Vec2 lo, Vec2 hi) {
+  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return false;
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+      continue;
+    }
+    const double r = q[k] / p[k];
+    if (p[k] < 0.0) t0 = std::max(t0, r);
+    else t1 = std::min(t1, r);
+    if (t0 > t1) return false;
+  }
+  const Vec2 a0 = a;
+  if (t1 < 1.0) b = {a0.x + t1 * dx, a0.y + t1 * dy};
+  if (t0 > 0.0) a = {a0.x + t0 * dx, a0.y + t0 * dy};
+  return true;
+}
+
 }  // namespace
 
 void DrawList::push(const DrawVertex& v, bool text) {
@@ -93,9 +117,22 @@ void DrawList::dashed_polyline(std::span<const Vec2> pts, double width, Rgba col
   std::vector<Vec2> piece;
   bool on = true;
   double left = dash;  // length left in the current dash or gap, px
+  // Only the part of each segment near the image is dashed, so the number of dashes is bounded
+  // by the image size however far the points lie outside it (a huge zoom, a far pose).
+  const double margin = 2.0 * (dash + gap) + width + 2.0;
+  const Vec2 box_lo{-margin, -margin}, box_hi{width_ + margin, height_ + margin};
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     Vec2 a = pts[i];
-    const Vec2 b = pts[i + 1];
+    Vec2 b = pts[i + 1];
+    if (!clip_segment(a, b, box_lo, box_hi)) {
+      if (on && piece.size() >= 2) polyline(piece, width, color);
+      piece.clear();
+      continue;
+    }
+    if (!(a.x == pts[i].x && a.y == pts[i].y) && on && !piece.empty()) {
+      if (piece.size() >= 2) polyline(piece, width, color);
+      piece.clear();
+    }
     double seg = distance(a, b);
     if (on && piece.empty()) piece.push_back(a);
     while (seg > left) {
@@ -115,6 +152,10 @@ void DrawList::dashed_polyline(std::span<const Vec2> pts, double width, Rgba col
     }
     left -= seg;
     if (on) piece.push_back(b);
+    if (!(b.x == pts[i + 1].x && b.y == pts[i + 1].y)) {  // left the image: end the piece here
+      if (on && piece.size() >= 2) polyline(piece, width, color);
+      piece.clear();
+    }
   }
   if (on && piece.size() >= 2) polyline(piece, width, color);
 }

@@ -2,11 +2,13 @@
 #include "occnav/render/figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "occnav/episode/result_io.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "process.hpp"
 
@@ -14,12 +16,26 @@ namespace occnav {
 
 namespace {
 
-// A gnuplot single-quoted string: quotes are doubled, nothing else is special.
+// A gnuplot single-quoted string. Inside single quotes gnuplot substitutes nothing (no backquote
+// commands, no macros, no escapes) and only the quote itself is special (doubled); a line break
+// would end the command, so every control character becomes a space. Text from input files
+// (legend labels) therefore stays text. Labels are capped at 200 bytes.
 std::string gp_quote(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  for (std::size_t i = 0; i < s.size() && i < 200; ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c == '\'') out += "''";
+    else if (c < 0x20 || c == 0x7f) out += ' ';
+    else out += static_cast<char>(c);
+  }
   return out + "'";
 }
+
+// The fixed names gnuplot and ffmpeg see: they run inside a fresh temporary folder and read and
+// write only these, so no path given on the command line or found in a file reaches their input.
+constexpr const char* kScriptName = "fig4.gp";
+constexpr const char* kRasterName = "fig4-out.png";
+std::string series_name(std::size_t i) { return "series" + std::to_string(i) + ".dat"; }
 
 std::string hex(Rgba c) {
   char buf[16];
@@ -35,7 +51,6 @@ std::string lower_extension(const std::string& path) {
 
 // The two panels (longitudinal over lateral) for one terminal.
 std::string velocity_plot_script(const std::string& terminal, const std::string& output,
-                                 const std::vector<std::string>& data_files,
                                  const std::vector<VelocitySeries>& series, const std::vector<double>& events,
                                  const VelocityFigureOptions& o, double t_max) {
   std::ostringstream s;
@@ -63,7 +78,7 @@ std::string velocity_plot_script(const std::string& terminal, const std::string&
   const auto plot = [&](int column) {
     s << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      s << (i ? ", \\\n     " : "") << gp_quote(data_files[i]) << " using 1:" << column << " with lines lw 2.2 lc rgb '"
+      s << (i ? ", \\\n     " : "") << gp_quote(series_name(i)) << " using 1:" << column << " with lines lw 2.2 lc rgb '"
         << hex(palette::branch_color(static_cast<int>(i))) << "' title " << gp_quote(series[i].label) << " noenhanced";
     }
     s << "\n";
@@ -117,35 +132,41 @@ void write_velocity_figure(const std::vector<VelocitySeries>& series, const std:
 
   // Data: one file per series, columns t, v_lon, v_lat.
   render_detail::TempDir tmp("fig");
-  std::vector<std::string> data_files;
   double t_max = 0.0;
   for (std::size_t i = 0; i < series.size(); ++i) {
-    const std::string path = tmp.path() + "/series" + std::to_string(i) + ".dat";
+    const std::string path = tmp.path() + "/" + series_name(i);
     std::ofstream out(path);
     out.precision(9);
     for (const TraceRow& r : series[i].trace) {
+      // Only finite numbers reach gnuplot (a non-finite value would be read as a word).
+      if (!std::isfinite(r.t) || !std::isfinite(r.v_lon) || !std::isfinite(r.v_lat)) continue;
       out << r.t << ' ' << r.v_lon << ' ' << r.v_lat << '\n';
       t_max = std::max(t_max, r.t);
     }
     if (!out) throw InputError("cannot write temporary data file '" + path + "'");
-    data_files.push_back(path);
   }
-  if (t_max <= 0.0) t_max = 1.0;
+  if (!(t_max > 0.0) || !std::isfinite(t_max)) t_max = 1.0;
 
+  std::vector<double> finite_events;
+  for (double t : event_times)
+    if (std::isfinite(t)) finite_events.push_back(t);
   std::string script;
   if (!o.png_path.empty()) {
     char term[160];
     std::snprintf(term, sizeof term, "set terminal pngcairo size %d,%d enhanced font 'DejaVu Sans,%d' linewidth 1",
                   o.width_px, o.height_px, std::max(8, o.height_px / 55));
-    script += velocity_plot_script(term, o.png_path, data_files, series, event_times, o, t_max);
+    script += velocity_plot_script(term, kRasterName, series, finite_events, o, t_max);
   }
+  const std::string vector_name = "fig4-out" + (o.vector_path.empty() ? std::string() : lower_extension(o.vector_path));
   if (!vector_terminal.empty())
-    script += velocity_plot_script(vector_terminal, o.vector_path, data_files, series, event_times, o, t_max);
-  const std::string script_path = tmp.path() + "/fig4.gp";
-  std::ofstream(script_path) << script;
+    script += velocity_plot_script(vector_terminal, vector_name, series, finite_events, o, t_max);
+  std::ofstream(tmp.path() + "/" + kScriptName) << script;
 
-  const render_detail::ProcessResult r = render_detail::run_program({"gnuplot", script_path});
+  const render_detail::ProcessResult r = render_detail::run_program({"gnuplot", kScriptName}, tmp.path());
   if (r.exit_code != 0) throw InputError("gnuplot failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  // Both outputs exist complete before either replaces anything.
+  if (!o.png_path.empty()) install_file_atomic(tmp.path() + "/" + kRasterName, o.png_path);
+  if (!o.vector_path.empty()) install_file_atomic(tmp.path() + "/" + vector_name, o.vector_path);
 }
 
 void write_episode_video(const Scenario& scenario, const EpisodeRecord& record, const VideoOptions& o) {
@@ -168,14 +189,18 @@ void write_episode_video(const Scenario& scenario, const EpisodeRecord& record, 
   char fps[32];
   std::snprintf(fps, sizeof fps, "%g", o.fps);
   std::vector<std::string> argv = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-framerate", fps,
-                                   "-i", tmp.path() + "/frame_%06d.png",
+                                   "-i", "frame_%06d.png",
                                    // H.264 in yuv420p needs even sizes.
                                    "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"};
   const std::string ext = lower_extension(o.path);
   if (ext == ".mp4" || ext == ".mkv" || ext == ".mov") argv.insert(argv.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p"});
-  argv.push_back(o.path);
-  const render_detail::ProcessResult r = render_detail::run_program(argv);
+  // A fixed name inside the temporary folder ("file:" so ffmpeg reads no protocol into it), then
+  // moved into place: ffmpeg never sees the user's path, and a failure replaces nothing.
+  const std::string video_name = "video-out" + ext;
+  argv.push_back("file:" + video_name);
+  const render_detail::ProcessResult r = render_detail::run_program(argv, tmp.path());
   if (r.exit_code != 0) throw InputError("ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  install_file_atomic(tmp.path() + "/" + video_name, o.path);
 }
 
 }  // namespace occnav

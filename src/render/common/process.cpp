@@ -25,8 +25,8 @@ std::string find_on_path(const std::string& program) {
   std::stringstream dirs(path ? path : "/usr/bin:/bin");
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) dir = ".";
-    const std::string candidate = dir + "/" + program;
+    std::string candidate = dir.empty() ? std::string(".") : dir;
+    candidate.append("/").append(program);
     struct stat st {};
     if (stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(candidate.c_str(), X_OK) == 0)
       return candidate;
@@ -34,10 +34,11 @@ std::string find_on_path(const std::string& program) {
   return "";
 }
 
-ProcessResult run_program(const std::vector<std::string>& argv) {
+ProcessResult run_program(const std::vector<std::string>& argv, const std::string& cwd) {
   ProcessResult result;
   if (argv.empty()) return result;
-  const std::string exe = find_on_path(argv[0]);
+  std::string exe = find_on_path(argv[0]);
+  if (!exe.empty()) exe = std::filesystem::absolute(exe).string();  // still valid after the chdir
   if (exe.empty()) {
     result.output = argv[0] + ": not found on PATH";
     return result;
@@ -50,6 +51,7 @@ ProcessResult run_program(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);

@@ -14,8 +14,9 @@ struct ProcessResult {
   int exit_code = -1;        // -1 when it could not start or was killed by a signal
   std::string output;        // its stdout and stderr, interleaved (the last 8 KiB)
 };
-// Runs argv[0] (looked up on PATH) with argv, stdin from /dev/null, and waits for it.
-ProcessResult run_program(const std::vector<std::string>& argv);
+// Runs argv[0] (looked up on PATH) with argv, stdin from /dev/null, and waits for it; with a
+// non-empty `cwd` the program starts in that folder (so its arguments can be fixed relative names).
+ProcessResult run_program(const std::vector<std::string>& argv, const std::string& cwd = "");
 
 // A fresh temporary folder, removed with its content when the object goes out of scope.
 class TempDir {

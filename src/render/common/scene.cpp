@@ -164,15 +164,22 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
   // Faint metre grid (2 m or 5 m when zoomed out).
   if (o.grid) {
     double pitch = 1.0;
-    while (pitch * v.scale < 24.0) pitch *= (pitch == 1.0 ? 2.0 : 2.5);
+    while (pitch * v.scale < 24.0 && pitch < 1e12) pitch *= (pitch == 1.0 ? 2.0 : 2.5);
     const Vec2 lo = v.world({0.0, static_cast<double>(o.height)}), hi = v.world({static_cast<double>(o.width), 0.0});
-    for (double x = std::ceil(lo.x / pitch) * pitch; x <= hi.x; x += pitch) {
-      const double X = v.px({x, 0.0}).x;
-      dl.rect({X - 0.5, 0.0}, {X + 0.5, static_cast<double>(o.height)}, kGrid);
-    }
-    for (double y = std::ceil(lo.y / pitch) * pitch; y <= hi.y; y += pitch) {
-      const double Y = v.px({0.0, y}).y;
-      dl.rect({0.0, Y - 0.5}, {static_cast<double>(o.width), Y + 0.5}, kGrid);
+    // Lines counted by an integer index (x += pitch stops advancing far from the origin), at
+    // most one per 24 px, so the cost depends on the image size only.
+    const double kx0 = std::ceil(lo.x / pitch), ky0 = std::ceil(lo.y / pitch);
+    const double nx = std::floor(hi.x / pitch) - kx0, ny = std::floor(hi.y / pitch) - ky0;
+    const double max_lines = o.width / 24.0 + o.height / 24.0 + 2.0;
+    if (std::isfinite(nx) && std::isfinite(ny) && nx >= 0.0 && ny >= 0.0 && nx <= max_lines && ny <= max_lines) {
+      for (int k = 0; k <= static_cast<int>(nx); ++k) {
+        const double X = v.px({(kx0 + k) * pitch, 0.0}).x;
+        dl.rect({X - 0.5, 0.0}, {X + 0.5, static_cast<double>(o.height)}, kGrid);
+      }
+      for (int k = 0; k <= static_cast<int>(ny); ++k) {
+        const double Y = v.px({0.0, (ky0 + k) * pitch}).y;
+        dl.rect({0.0, Y - 0.5}, {static_cast<double>(o.width), Y + 0.5}, kGrid);
+      }
     }
   }
 
