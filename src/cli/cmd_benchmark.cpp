@@ -22,6 +22,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "output_staging.hpp"
 #include "occnav/core/build_commit.hpp"
 #include "occnav/core/error.hpp"
 #include "occnav/episode/result_io.hpp"
@@ -40,6 +41,7 @@ struct BenchmarkOptions {
   int repeat = 5;
   int threads = 0;  // 0: TBB's default; 1: branches solved serially
   std::string json;
+  bool force = false;
 };
 
 struct PlannerTiming {
@@ -154,6 +156,9 @@ int run_benchmark(const BenchmarkOptions& o) {
     const std::filesystem::path parent = std::filesystem::path(o.json).parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent))
       throw InputError("--json: folder '" + parent.string() + "' does not exist");
+    if (std::filesystem::is_directory(o.json)) throw InputError("--json '" + o.json + "' is a folder; give a file name");
+    check_replace(o.json, o.force, "--json");
+    check_not_an_input(o.json, {o.scenario}, "--json");
   }
 
   std::unique_ptr<tbb::global_control> limit;
@@ -229,6 +234,7 @@ Command make_benchmark_command() {
             sub->add_option("--threads", o->threads, "Limit TBB to this many threads (1: branches solved serially; 0: all)")
                 ->check(CLI::Range(0, 1024));
             sub->add_option("--json", o->json, "Also write the numbers to this JSON file");
+            sub->add_flag("--force", o->force, "Replace an existing --json file");
             return [o] { return run_benchmark(*o); };
           }};
 }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/sweep/check.hpp"
 
@@ -15,10 +16,16 @@ namespace {
 
 struct CheckArgs {
   std::string results, baseline, junit;
-  bool update = false, verbose = false;
+  bool update = false, verbose = false, force = false;
 };
 
 int check(const CheckArgs& a) {
+  check_not_an_input(a.baseline, {a.results}, "--baseline");
+  if (!a.junit.empty()) {
+    // The JUnit file is an output: never the baseline or the results, never replaced without --force.
+    check_not_an_input(a.junit, {a.results, a.baseline}, "--junit");
+    check_replace(a.junit, a.force, "--junit");
+  }
   const ResultsDb db = ResultsDb::open_existing(a.results);
   if (a.update) {
     std::vector<MetricRule> rules = default_rules();
@@ -47,6 +54,7 @@ Command make_check_command() {
             sub->add_option("--junit", a->junit, "Also write JUnit XML here");
             sub->add_flag("--update", a->update, "Write the baseline from the results instead of checking");
             sub->add_flag("--verbose,-v", a->verbose, "List every comparison, not only groups and changes");
+            sub->add_flag("--force", a->force, "Replace an existing --junit file");
             return [a] { return check(*a); };
           }};
 }

@@ -60,7 +60,8 @@ Command make_compare_command() {
             sub->add_option("scenario", o->scenario, "Scenario YAML file")->required();
             sub->add_option("--planner,-p", o->planners, "Planners to run, comma separated (default: all)")
                 ->delimiter(',');
-            sub->add_option("--seed", o->seed, "Episode seed (replaces the scenario's)");
+            sub->add_option("--seed", o->seed, "Episode seed (replaces the scenario's)")
+                ->check(seed_validator());
             return [o] { return compare(*o); };
           }};
 }

@@ -56,7 +56,8 @@ Command make_generate_command() {
             auto a = std::make_shared<GenerateArgs>();
             CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing)");
             sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere) or crossing (the paper's kind)");
-            sub->add_option("--seed", a->seed, "Generator seed");
+            sub->add_option("--seed", a->seed, "Generator seed")
+                ->check(seed_validator());
             sub->add_option("--param", a->params,
                             "Generator parameter KEY=VALUE. corridor: length, width, density, movers, speed_min, "
                             "speed_max, trigger, block, start_clear, goal_clear, gap, time_limit, walls. crossing: "

@@ -104,7 +104,8 @@ Command make_run_command() {
             sub->add_option("--planner,-p", o->planner, "Registered planner name (see `occnav planners`)")->required();
             sub->add_option("--set", o->sets, "Planner parameter override planner.KEY=VALUE (repeatable)")
                 ->allow_extra_args(false);
-            sub->add_option("--seed", o->seed, "Episode seed (replaces the scenario's)");
+            sub->add_option("--seed", o->seed, "Episode seed (replaces the scenario's)")
+                ->check(seed_validator());
             sub->add_option("--out,-o", o->out, "Output folder (default out/<scenario>-<planner>-<seed>)");
             sub->add_flag("--force", o->force, "Write into an existing non-empty output folder");
             sub->add_option("--wall-clock-limit", o->wall_clock_limit,

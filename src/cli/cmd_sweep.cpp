@@ -79,7 +79,21 @@ int sweep(const SweepArgs& a) {
   const CancelScope cancel;  // first SIGINT/SIGTERM: stop at the next control step; second: at once
   so.stop = &cancel.flag();
   if (!a.quiet) so.on_progress = make_progress_printer("sweep " + suite.name);
-  const auto cases = expand_suite(suite);
+  // Large suites: progress while the cases are expanded, and a signal stops the expansion.
+  const bool tty = isatty(STDERR_FILENO);
+  std::vector<SweepCase> cases;
+  try {
+    cases = expand_suite(suite, [&](std::size_t done, std::size_t total) {
+      if (!a.quiet && total >= 10000 && (done % 10000 == 0 || done == total))
+        std::cerr << (tty ? "\r" : "") << "sweep " << suite.name << ": expanding cases " << done << "/" << total
+                  << (tty ? "" : "\n") << std::flush;
+      return !cancel.requested();
+    });
+  } catch (const ExpansionStopped&) {
+    std::fprintf(stderr, "\noccnav: sweep interrupted while expanding the suite; nothing was run\n");
+    return 130;
+  }
+  if (!a.quiet && tty && cases.size() >= 10000) std::cerr << "\n";
   const std::string dir = a.out.empty() ? "sweeps/" + suite.name : a.out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/sweep/table.hpp"
 
@@ -41,6 +42,7 @@ Command make_table_command() {
                   throw InputError("--out '" + a->out + "' is a folder; give a file name");
                 if (std::filesystem::exists(st) && !a->force)
                   throw InputError("--out '" + a->out + "' exists (use --force to replace it)");
+                check_not_an_input(a->out, {a->db}, "--out");
               }
               const ResultsDb db = ResultsDb::open_existing(a->db);
               const std::string text = format_table(build_table(db.episodes(), layout, {a->family, a->scenario}), format);

@@ -136,7 +136,7 @@ std::vector<ParamDecl> control_tree_params() {
       // Safety distances and scope (as cmpc).
       {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
       {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
-      {"guidance_samples", K::kInteger, 200.0, "", 0, 100000, {}, "visibility-PRM sample draws per step (as cmpc)"},
+      {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step (as cmpc)"},
   };
 }
 

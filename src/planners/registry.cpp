@@ -46,6 +46,7 @@ ParamSet resolve_params(const std::string& name, const Scenario& scenario,
     where.key_path = "planner." + key;
     params.set_from_text(key, text, where);
   }
+  params.check_relations();
   return params;
 }
 

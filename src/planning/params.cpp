@@ -20,8 +20,11 @@ std::string fmt_number(double v) {
   return buf;
 }
 
+// A decimal number only: strtod would also read hexadecimal ("0x10"), "inf" and "nan".
 bool parse_double(const std::string& t, double& out) {
   if (t.empty()) return false;
+  const std::string body = t.substr(0, t.find_last_not_of(' ') + 1);
+  if (body.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   char* end = nullptr;
   out = std::strtod(t.c_str(), &end);
   while (end && *end == ' ') ++end;
@@ -123,6 +126,11 @@ void ParamSet::set_from_text(const std::string& key, const std::string& text_in,
   const std::string text = trim(text_in);
   double x;
   if (text == "true" || text == "false") {
+    if (has(key) && decl(key).kind != ParamKind::kBool) {
+      SourceLocation loc = where;
+      if (loc.key_path.empty()) loc.key_path = key;
+      throw InputError(loc, "expected a number, got '" + text + "' (true/false only for on/off parameters)");
+    }
     set(key, ParamValue(text == "true" ? 1.0 : 0.0), where);
   } else if (parse_double(text, x)) {
     set(key, ParamValue(x), where);
@@ -144,6 +152,15 @@ void ParamSet::set_from_text(const std::string& key, const std::string& text_in,
   } else {
     set(key, ParamValue(text), where);
   }
+}
+
+void ParamSet::check_relations() const {
+  if (!has("horizon_steps")) return;
+  const double horizon = number("horizon_steps");
+  for (const char* k : {"consensus_steps", "trunk_steps", "warm_start_shift"})
+    if (has(k) && number(k) > horizon)
+      throw InputError("planner parameter '" + std::string(k) + "' = " + fmt_number(number(k)) +
+                       " is above the horizon (horizon_steps = " + fmt_number(horizon) + "); it must be at most that");
 }
 
 double ParamSet::number(const std::string& key) const { return std::get<double>(values_.at(decl(key).key)); }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "occnav/core/error.hpp"
+#include "occnav/episode/metrics.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "occnav/sweep/table.hpp"
 
@@ -94,6 +95,15 @@ std::vector<MetricRule> default_rules() {
 }
 
 nlohmann::json make_baseline(const ResultsDb& db, const std::vector<MetricRule>& rules) {
+  // A baseline of nothing would let every later check pass: refuse empty or unfinished results.
+  const std::size_t stored = db.finished_case_ids(true).size();
+  if (stored == 0)
+    throw InputError(db.path() + ": holds no episodes; run the sweep before writing a baseline from it");
+  if (db.case_count() > 0 && stored < db.case_count())
+    throw InputError(db.path() + ": holds " + std::to_string(stored) + " of the suite's " +
+                     std::to_string(db.case_count()) +
+                     " cases; finish the sweep (run it again to resume) before writing a baseline");
+  if (rules.empty()) throw InputError("a baseline needs at least one rule");
   nlohmann::ordered_json j;
   j["format"] = kBaselineFormat;
   j["suite_name"] = db.suite_name();
@@ -141,11 +151,18 @@ std::vector<MetricRule> baseline_rules(const nlohmann::json& b, const std::strin
   for (const auto& r : default_rules()) order.push_back(r.key);
   for (const auto& [k, v] : b.at("rules").items())
     if (std::find(order.begin(), order.end(), k) == order.end()) order.push_back(k);
+  if (b.at("rules").empty()) throw InputError(file + ": key 'rules': no rules (a gate needs at least one)");
+  const auto known = EpisodeMetrics{}.numeric();
+  bool gating = false;
   for (const auto& key : order) {
     if (!b.at("rules").contains(key)) continue;
     const auto& v = b.at("rules").at(key);
     const std::string where = file + ": key 'rules." + key + "'";
-    if (!v.is_object()) throw InputError(where + ": expected an object");
+    if (!v.is_object()) throw InputError(where + ": expected an object, got " + v.dump());
+    if (std::none_of(known.begin(), known.end(), [&](const auto& m) { return m.first == key; }))
+      throw InputError(where + ": '" + key + "' is not a metric (see the README's metric list)");
+    for (const char* f : {"direction", "rel_tol", "abs_tol", "gate"})
+      if (!v.contains(f)) throw InputError(where + ": missing field '" + f + "' (a rule has direction, rel_tol, abs_tol, gate)");
     MetricRule r;
     r.key = key;
     for (const auto& [f, x] : v.items()) {
@@ -164,26 +181,77 @@ std::vector<MetricRule> baseline_rules(const nlohmann::json& b, const std::strin
         throw InputError(where + ": unknown field '" + f + "' (known: direction, rel_tol, abs_tol, gate)");
       }
     }
+    gating = gating || r.gate;
     rules.push_back(r);
   }
+  if (!gating) throw InputError(file + ": key 'rules': no rule gates (\"gate\": true), so nothing could fail");
   return rules;
+}
+
+namespace {
+
+// The per-group and per-case entries: objects of numbers (counts as non-negative integers),
+// plus a case's group, scenario, seed and status.
+void check_entries(const nlohmann::json& b, const std::string& file, const char* section) {
+  if (!b.contains(section) || !b.at(section).is_object())
+    throw InputError(file + ": key '" + section + "': expected an object, got " +
+                     (b.contains(section) ? b.at(section).dump() : std::string("nothing")));
+  if (b.at(section).empty())
+    throw InputError(file + ": key '" + section + "': empty (a baseline of no " + section +
+                     " would pass anything); write it with `occnav check --update` from a finished sweep");
+  const bool cases = std::string(section) == "cases";
+  for (const auto& [id, e] : b.at(section).items()) {
+    const std::string where = file + ": key '" + section + "." + id + "'";
+    if (!e.is_object()) throw InputError(where + ": expected an object, got " + e.dump());
+    for (const auto& [k, v] : e.items()) {
+      const std::string at = where.substr(0, where.size() - 1) + "." + k + "'";
+      if (cases && (k == "group" || k == "scenario")) {
+        if (!v.is_string()) throw InputError(at + ": expected a string, got " + v.dump());
+      } else if (cases && k == "status") {
+        if (v != "ok" && v != "failed") throw InputError(at + ": expected \"ok\" or \"failed\", got " + v.dump());
+      } else if (k == "seed" || k == "episodes" || k == "failed") {
+        if (!v.is_number_unsigned()) throw InputError(at + ": expected a non-negative integer, got " + v.dump());
+      } else if (!v.is_number() || !std::isfinite(v.get<double>())) {
+        throw InputError(at + ": expected a number, got " + v.dump());
+      }
+    }
+    if (cases)
+      for (const char* k : {"group", "status"})
+        if (!e.contains(k)) throw InputError(where + ": missing field '" + k + "'");
+  }
+}
+
+}  // namespace
+
+void validate_baseline(const nlohmann::json& b, const std::string& file) {
+  baseline_rules(b, file);
+  for (const char* k : {"suite_name", "suite_hash"})
+    if (!b.contains(k) || !b.at(k).is_string() || b.at(k).get<std::string>().empty())
+      throw InputError(file + ": key '" + k + "': expected a non-empty string");
+  check_entries(b, file, "groups");
+  check_entries(b, file, "cases");
 }
 
 nlohmann::json load_baseline(const std::string& path) {
   const std::string text = read_input_file(path);
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded()) throw InputError(path + ": not valid JSON");
-  baseline_rules(j, path);
+  validate_baseline(j, path);
   return j;
 }
 
 CheckReport check_results(const ResultsDb& db, const nlohmann::json& baseline, const std::string& file) {
   CheckReport rep;
+  validate_baseline(baseline, file);
   const auto rules = baseline_rules(baseline, file);
-  if (baseline.value("suite_hash", "") != db.suite_hash())
-    rep.notes.push_back("the results are of suite '" + db.suite_name() + "' (hash " + db.suite_hash() +
-                        ") but the baseline was made from '" + baseline.value("suite_name", "") + "' (hash " +
-                        baseline.value("suite_hash", "") + "); cases are compared where their ids match");
+  // The gate compares the same cases: results of another suite (or another version of it) fail.
+  if (baseline.value("suite_hash", "") != db.suite_hash()) {
+    rep.lines.push_back({"suite", db.suite_name(), "suite_hash", std::nan(""), std::nan(""), "regression",
+                         "the results are of suite '" + db.suite_name() + "' (hash " + db.suite_hash() +
+                             "), the baseline of '" + baseline.value("suite_name", "") + "' (hash " +
+                             baseline.value("suite_hash", "") + "); re-run the suite or update the baseline"});
+    ++rep.regressions;
+  }
   const auto rows = db.episodes();
   const auto stats = group_stats(rows);
   const nlohmann::json groups = baseline.value("groups", nlohmann::json::object());
@@ -230,6 +298,8 @@ CheckReport check_results(const ResultsDb& db, const nlohmann::json& baseline, c
                                 std::to_string(bc.value("seed", 0ull)) + ")";
     if (it == by_id.end()) {
       ++missing;
+      rep.lines.push_back({"case", subject, "present", 1.0, 0.0, "regression", "missing from the results"});
+      ++rep.regressions;
       continue;
     }
     const EpisodeRow& r = *it->second;
@@ -246,8 +316,11 @@ CheckReport check_results(const ResultsDb& db, const nlohmann::json& baseline, c
       rep.lines.push_back(line);
     }
   }
-  if (missing)
-    rep.notes.push_back(std::to_string(missing) + " baseline case(s) are not in the results (not compared)");
+  if (missing) rep.notes.push_back(std::to_string(missing) + " baseline case(s) are not in the results (each a regression)");
+  std::size_t extra = 0;
+  for (const auto& r : rows)
+    if (!cases.contains(r.case_id)) ++extra;
+  if (extra) rep.notes.push_back(std::to_string(extra) + " case(s) of the results are not in the baseline");
   return rep;
 }
 

@@ -164,8 +164,31 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
     pp->expect_map();
     for (const auto& [planner, params] : pp->entries()) {
       params.expect_map();
-      std::vector<std::pair<std::string, std::string>> kv;
+      // Each entry names one of the suite's planners (or "*"), and each key a parameter that
+      // planner declares ("*": one of the suite's registered planners declares it). A misspelt
+      // name or key would otherwise be skipped without a word.
+      std::vector<ParamSet> declared;
+      if (planner == "*") {
+        for (const auto& name : suite.planners)
+          for (const auto& info : planner_registry())
+            if (info.name == name) declared.emplace_back(info.declare());
+      } else {
+        if (std::find(suite.planners.begin(), suite.planners.end(), planner) == suite.planners.end()) {
+          std::string listed;
+          for (const auto& n : suite.planners) listed += (listed.empty() ? "" : ", ") + n;
+          params.fail("planner_params names planner '" + planner + "', which is not one of the suite's planners (" +
+                      listed + ") nor \"*\"");
+        }
+        for (const auto& info : planner_registry())
+          if (info.name == planner) declared.emplace_back(info.declare());
+      }
       for (const auto& [key, val] : params.entries()) {
+        const bool known = declared.empty() || std::any_of(declared.begin(), declared.end(),
+                                                           [&](const ParamSet& d) { return d.has(key); });
+        if (!known)
+          val.fail("planner_params." + planner + ": '" + key + "' is not a parameter of " +
+                   (planner == "*" ? std::string("any of the suite's planners") : "planner '" + planner + "'") +
+                   " (see `occnav planners`)");
         for (const auto& axis : suite.grid)
           if (axis.key == key) val.fail("parameter '" + key + "' is both fixed here and a grid key");
         kv.emplace_back(key, value_text(val));
@@ -195,7 +218,9 @@ std::string suite_hash(const std::vector<SweepCase>& cases) {
   return hash_hex(content_hash(t));
 }
 
-std::vector<SweepCase> expand_suite(const Suite& suite) {
+std::vector<SweepCase> expand_suite(const Suite& suite) { return expand_suite(suite, {}); }
+
+std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool(std::size_t, std::size_t)>& progress) {
   // Count first, so an absurd product fails before anything is loaded or generated.
   double n_scen = 0.0;
   for (const auto& s : suite.scenarios) n_scen += s.kind == ScenarioSource::Kind::kFile ? 1.0 : double(s.count);
@@ -290,6 +315,8 @@ std::vector<SweepCase> expand_suite(const Suite& suite) {
                              "': " + e.what());
           }
           c.id = hash_hex(content_hash(case_canonical_text(c)));
+          if (progress && cases.size() % 1000 == 999 && !progress(cases.size() + 1, static_cast<std::size_t>(total)))
+            throw ExpansionStopped();
           if (!ids.insert(c.id).second)
             throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + planner +
                              "', scenario '" + scene.scenario->name + "', seed " + std::to_string(seed) +

@@ -37,6 +37,10 @@ class ParamSet {
   void set(const std::string& key, const ParamValue& value, const SourceLocation& where = {});
   // Parses a command-line text value ("1.5", "[0, 0.5, 1]", "true", "conservative") and sets it.
   void set_from_text(const std::string& key, const std::string& text, const SourceLocation& where = {});
+  // Relations between parameters that single ranges cannot express: step counts inside the
+  // horizon (consensus_steps, trunk_steps, warm_start_shift ≤ horizon_steps). InputError naming
+  // the key, its value and the limit.
+  void check_relations() const;
 
   double number(const std::string& key) const;
   int integer(const std::string& key) const;

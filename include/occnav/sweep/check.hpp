@@ -47,13 +47,20 @@ struct CheckReport {
   std::vector<std::string> notes;  // suite mismatch and similar
 };
 
-// A baseline from a results database (rules kept from `rules`).
+// A baseline from a results database (rules kept from `rules`). InputError when the database
+// holds no episodes or fewer than its suite's cases (a baseline of nothing passes anything).
 nlohmann::json make_baseline(const ResultsDb& db, const std::vector<MetricRule>& rules);
 // Reads the rules of a baseline (InputError naming the file and key on malformed content).
 std::vector<MetricRule> baseline_rules(const nlohmann::json& baseline, const std::string& file);
+// The whole baseline's shape: rules (at least one, one gating, every field given), suite name and
+// hash, non-empty `groups` and `cases` of numbers; InputError naming the file, key and value.
+void validate_baseline(const nlohmann::json& baseline, const std::string& file);
+// Reads and validates a baseline file.
 nlohmann::json load_baseline(const std::string& path);
 
-// Compares `db` with `baseline`.
+// Compares `db` with `baseline`: a different suite hash, a baseline case missing from the
+// results, a group missing, a case that failed, or a gated metric worse than its tolerance is a
+// regression.
 CheckReport check_results(const ResultsDb& db, const nlohmann::json& baseline, const std::string& baseline_file);
 // A text table of the differences (regressions first; `verbose` lists every comparison).
 std::string format_check(const CheckReport& report, bool verbose);

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <utility>
@@ -37,7 +39,9 @@ inline constexpr std::uint64_t kMaxGeneratedScenes = 100000;
 inline constexpr std::uint64_t kMaxSuiteSeeds = 100000;
 inline constexpr std::size_t kMaxGridKeys = 8;
 inline constexpr std::size_t kMaxGridValues = 1000;   // per key
-inline constexpr std::uint64_t kMaxSuiteCases = 1000000;
+// Every case is expanded and held in memory (about 2 kB each, ~60 µs each to resolve and hash):
+// 100000 cases stay near 200 MB and a few seconds.
+inline constexpr std::uint64_t kMaxSuiteCases = 100000;
 
 struct ScenarioSource {
   enum class Kind { kFile, kGenerated };
@@ -91,6 +95,13 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
 // scenario file and generates every scene; InputError on unknown planners or parameters, or when
 // the product exceeds kMaxSuiteCases.
 std::vector<SweepCase> expand_suite(const Suite& suite);
+// The same, calling `progress(cases done, total)` every 1000 cases; when it returns false the
+// expansion stops by throwing ExpansionStopped (a signal arrived).
+struct ExpansionStopped : std::runtime_error {
+  ExpansionStopped() : std::runtime_error("suite expansion stopped") {}
+};
+std::vector<SweepCase> expand_suite(const Suite& suite,
+                                    const std::function<bool(std::size_t, std::size_t)>& progress);
 
 // The suite's identity: a hash of its cases' ids in order (shards of one suite share it).
 std::string suite_hash(const std::vector<SweepCase>& cases);

@@ -7,6 +7,7 @@
 // the tests render into DIR, for looking at.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -329,6 +330,50 @@ TEST(Render, VideoNeedsFfmpeg) {
   } catch (const RenderUnavailable& e) {
     EXPECT_NE(std::string(e.what()).find("ffmpeg is not on PATH"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace occnav
+
+namespace occnav {
+namespace {
+
+// Drawing cost depends on the image size, not on where the world lies (issue 15, item 4): a
+// dashed line a trillion pixels long, and the whole snapshot zoomed in a million times or far
+// from the origin, give about as many vertices as a normal view.
+TEST(RenderBounds, DashedLinesAreClippedToTheImage) {
+  DrawList near(100, 100, {255, 255, 255, 255}), far(100, 100, {255, 255, 255, 255});
+  const Vec2 a[2] = {{-50.0, 50.0}, {150.0, 50.0}};
+  const Vec2 b[2] = {{-1e12, 50.0}, {1e12, 50.0}};
+  near.dashed_polyline(a, 2.0, {0, 0, 0, 255}, 6.0, 4.0);
+  far.dashed_polyline(b, 2.0, {0, 0, 0, 255}, 6.0, 4.0);
+  // 200 px at 10 px per dash period: about 20 dashes of two triangles each.
+  EXPECT_GT(near.vertices().size(), 60u);
+  EXPECT_LT(far.vertices().size(), 2 * near.vertices().size());
+  EXPECT_GT(far.vertices().size(), 0u);
+  // Entirely outside: nothing drawn; a non-finite point: nothing drawn.
+  DrawList off(100, 100, {255, 255, 255, 255});
+  const Vec2 c[2] = {{-1e12, 1e12}, {1e12, 1e12}};
+  off.dashed_polyline(c, 2.0, {0, 0, 0, 255}, 6.0, 4.0);
+  const Vec2 d[2] = {{0.0, 0.0}, {std::nan(""), 3.0}};
+  off.dashed_polyline(d, 2.0, {0, 0, 0, 255}, 6.0, 4.0);
+  EXPECT_EQ(off.vertices().size(), 0u);
+}
+
+TEST(RenderBounds, SnapshotCostDoesNotGrowWithZoomOrDistance) {
+  const Scenario s = demo_scenario();
+  const RecordedStep step = demo_step(s);
+  RenderOptions o;
+  o.width = 256;
+  o.height = 256;
+  o.view = ViewWindow{step.pose.p, 14.0};
+  const std::size_t normal = compose_snapshot({s, step, {}}, o).vertices().size();
+  o.view = ViewWindow{step.pose.p, 1e-5};  // 25 million px per metre
+  const std::size_t zoomed = compose_snapshot({s, step, {}}, o).vertices().size();
+  o.view = ViewWindow{{1e9, -1e9}, 14.0};  // far from everything
+  const std::size_t far = compose_snapshot({s, step, {}}, o).vertices().size();
+  EXPECT_LT(zoomed, 4 * normal + 10000) << normal;
+  EXPECT_LT(far, 4 * normal + 10000) << normal;
 }
 
 }  // namespace

@@ -1,0 +1,172 @@
+// Interrupting a sweep (issue 15, items 6, 7, 12): the stop flag a signal sets ends in-flight
+// episodes at their next control step, they are not stored, and the resumed sweep equals an
+// uninterrupted one; through the binary, SIGINT stops a sweep of long episodes within moments and
+// a second signal ends it at once. A database file that is another program's SQLite database is
+// refused, untouched.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "occnav/core/error.hpp"
+#include "occnav/sweep/results_db.hpp"
+#include "occnav/sweep/sweep.hpp"
+#include "sweep_test_util.hpp"
+
+extern char** environ;
+
+namespace occnav {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+TEST(SweepSignals, AStopMidEpisodeStoresNothingOfItAndResumeIsExact) {
+  test::TempDir dir;
+  const std::string file = dir.write("tiny.yaml", test::tiny_suite_yaml(2, "[1]"));
+  const Suite suite = load_suite_file(file);
+  const auto cases = expand_suite(suite);
+  ASSERT_EQ(cases.size(), 4u);
+
+  SweepOptions ref_opt;
+  ref_opt.jobs = 1;
+  run_sweep(suite, cases, dir.file("ref.db"), ref_opt);
+  const auto want = test::comparable_rows(dir.file("ref.db"));
+  ASSERT_EQ(want.size(), 4u);
+
+  // The second episode raises the flag at its 15th control step, as a signal handler would.
+  std::atomic<bool> stop{false};
+  std::atomic<int> episodes{0}, steps_after_stop{0};
+  SweepOptions o;
+  o.jobs = 1;
+  o.stop = &stop;
+  o.episode = [&](const Scenario& s, const EpisodeOptions& eo_in) {
+    EpisodeOptions eo = eo_in;
+    const int n = ++episodes;
+    int step = 0;
+    eo.on_step = [&, n](const RecordedStep&) {
+      if (stop.load()) ++steps_after_stop;
+      if (n == 2 && ++step == 15) stop = true;
+    };
+    return run_episode(s, eo);
+  };
+  const SweepSummary cut = run_sweep(suite, cases, dir.file("part.db"), o);
+  EXPECT_TRUE(cut.interrupted);
+  EXPECT_EQ(episodes.load(), 2);          // no episode started after the stop
+  EXPECT_LE(steps_after_stop.load(), 1);  // the episode in flight stopped at its next control step
+  const auto part = test::comparable_rows(dir.file("part.db"));
+  ASSERT_EQ(part.size(), 1u);  // the cut episode is not stored, as ok nor as failed
+  EXPECT_EQ(part.front(), want.front());
+  // The database is left out of WAL mode even when interrupted.
+  EXPECT_FALSE(fs::exists(dir.file("part.db") + "-wal"));
+
+  SweepOptions resume;
+  resume.jobs = 1;
+  run_sweep(suite, cases, dir.file("part.db"), resume);
+  EXPECT_EQ(test::comparable_rows(dir.file("part.db")), want);
+}
+
+TEST(SweepSignals, ASweepRefusesADatabaseOfAnotherProgram) {
+  test::TempDir dir;
+  const std::string db_path = dir.file("tiny.db");
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(db_path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE contacts (name TEXT); INSERT INTO contacts VALUES ('ada');", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  std::ifstream in(db_path, std::ios::binary);
+  std::stringstream before;
+  before << in.rdbuf();
+  in.close();
+
+  const Suite suite = load_suite_text(test::tiny_suite_yaml(1, "[1]"), dir.file("tiny.yaml"));
+  const auto cases = expand_suite(suite);
+  try {
+    run_sweep(suite, cases, db_path, SweepOptions{});
+    FAIL() << "a foreign database was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("contacts"), std::string::npos) << e.what();
+  }
+  std::ifstream again(db_path, std::ios::binary);
+  std::stringstream after;
+  after << again.rdbuf();
+  EXPECT_EQ(after.str(), before.str());
+  EXPECT_THROW(ResultsDb::open_existing(db_path), InputError);
+}
+
+pid_t spawn_occnav(const std::vector<std::string>& args, const fs::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<std::string> all = {OCCNAV_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Long cmpc episodes: a 400 m corridor with a 400 s time limit takes far longer than the
+// moments the test waits.
+std::string long_suite(const test::TempDir& dir) {
+  return dir.write("long.yaml",
+                   "name: long\nplanners: [cmpc]\nscenarios:\n  - generate: {family: corridor, count: 2, first_seed: 1, "
+                   "params: {length: 400, width: 7, density: 0.05, movers: 1, time_limit: 400}}\nseeds: [1]\n");
+}
+
+TEST(SweepSignals, SigintStopsInFlightEpisodesAtOnceAndASecondSignalEndsTheProcess) {
+  test::TempDir dir;
+  const std::string suite = long_suite(dir);
+  const fs::path log = dir.path / "log.txt";
+  for (int second : {0, 1}) {
+    const std::string out = dir.file(second ? "b" : "a");
+    const pid_t pid = spawn_occnav({"sweep", suite, "--out", out, "--jobs", "2", "--quiet"}, log);
+    ASSERT_GT(pid, 0);
+    // Wait until the episodes are under way (the database exists), then a little more.
+    const auto deadline = Clock::now() + std::chrono::seconds(20);
+    while (!fs::exists(out + "/long.db") && Clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const auto t0 = Clock::now();
+    ::kill(pid, SIGINT);
+    if (second) ::kill(pid, SIGINT);
+    const int code = wait_for(pid);
+    const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (second) {
+      // The first signal's handler reset itself: the second ends the process (or it had stopped).
+      EXPECT_TRUE(code == 128 + SIGINT || code == 130) << code;
+    } else {
+      EXPECT_EQ(code, 130);
+      EXPECT_LT(took, 3.0) << "a sweep took " << took << " s to stop after SIGINT";
+      // Nothing of the cut episodes was stored.
+      EXPECT_EQ(ResultsDb::open_existing(out + "/long.db").episodes().size(), 0u);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace occnav
