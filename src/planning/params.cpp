@@ -159,8 +159,9 @@ void ParamSet::check_relations() const {
   const double horizon = number("horizon_steps");
   for (const char* k : {"consensus_steps", "trunk_steps", "warm_start_shift"})
     if (has(k) && number(k) > horizon)
-      throw InputError("planner parameter '" + std::string(k) + "' = " + fmt_number(number(k)) +
-                       " is above the horizon (horizon_steps = " + fmt_number(horizon) + "); it must be at most that");
+      throw InputError("planner parameter '" + std::string(k) + "' = " + std::to_string(integer(k)) +
+                       " is above the horizon (horizon_steps = " + std::to_string(integer("horizon_steps")) +
+                       "); it must be at most that");
 }
 
 double ParamSet::number(const std::string& key) const { return std::get<double>(values_.at(decl(key).key)); }

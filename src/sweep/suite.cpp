@@ -182,6 +182,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
         for (const auto& info : planner_registry())
           if (info.name == planner) declared.emplace_back(info.declare());
       }
+      std::vector<std::pair<std::string, std::string>> kv;
       for (const auto& [key, val] : params.entries()) {
         const bool known = declared.empty() || std::any_of(declared.begin(), declared.end(),
                                                            [&](const ParamSet& d) { return d.has(key); });

@@ -154,7 +154,7 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
   const auto t0 = Clock::now();
   const std::string hash = suite_hash(cases);
   // One sweep per database: a second one is refused (naming the holder) before anything runs.
-  const DatabaseLock lock(db_path);
+  const DatabaseLock db_lock(db_path);
   ResultsDb db = ResultsDb::open_for_suite(db_path, suite.name, hash, cases.size());
 
   // This shard's cases, minus the finished ones.

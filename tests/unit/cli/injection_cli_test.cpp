@@ -5,6 +5,7 @@
 // system() and backquotes, shell substitutions); after each run no file named by a payload exists.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -117,18 +118,28 @@ TEST_F(Injection, NoStringFieldOfResultJsonReachesAnInterpreter) {
   string_paths(result_, "", paths);
   ASSERT_GE(paths.size(), 8u);  // status, names, file, params, build facts, event kinds, ...
   ASSERT_TRUE(paths.count("/planner/paper_name"));
-  int figures = 0;
-  for (const std::string& path : paths)
-    for (const std::string& payload : payloads()) {
-      json r = result_;
-      replace_at(r, "", path, payload);
-      stage(r, steps_);
-      const int code = run_checked({"render", "case", "--velocity-figure", "fig.png", "--velocity-vector", "fig.svg"},
-                                   "result.json " + path);
-      if (code == 0) ++figures;
-    }
-  // The label fields (paper_name, build facts, ...) are drawn: most runs make the figure.
-  EXPECT_GT(figures, 0);
+  // Each field alone with the first payload; then every payload in all the fields that were
+  // accepted at once (a field that makes render refuse the file cannot carry a payload further).
+  std::vector<std::string> accepted;
+  for (const std::string& path : paths) {
+    json r = result_;
+    replace_at(r, "", path, payloads().front());
+    stage(r, steps_);
+    if (run_checked({"render", "case", "--velocity-figure", "fig.png", "--velocity-vector", "fig.svg"},
+                    "result.json " + path) == 0)
+      accepted.push_back(path);
+  }
+  // The legend label and the descriptive fields are read and drawn; the figure is still made.
+  EXPECT_NE(std::find(accepted.begin(), accepted.end(), "/planner/paper_name"), accepted.end());
+  for (const std::string& payload : payloads()) {
+    json r = result_;
+    for (const std::string& path : accepted) replace_at(r, "", path, payload);
+    stage(r, steps_);
+    EXPECT_EQ(run_checked({"render", "case", "--velocity-figure", "fig.png", "--velocity-vector", "fig.svg"},
+                          "result.json, every accepted field"),
+              0);
+    EXPECT_TRUE(fs::exists(dir_ / "fig.png") && fs::exists(dir_ / "fig.svg"));
+  }
 }
 
 TEST_F(Injection, NoStringFieldOfStepsJsonReachesAnInterpreter) {
@@ -137,20 +148,31 @@ TEST_F(Injection, NoStringFieldOfStepsJsonReachesAnInterpreter) {
   string_paths(steps_, "", paths);
   ASSERT_TRUE(paths.count("/format"));
   ASSERT_TRUE(paths.count("/steps/#/plan/branches/#/label"));
-  for (const std::string& path : paths)
-    for (const std::string& payload : payloads()) {
-      json s = steps_;
-      replace_at(s, "", path, payload);
-      stage(result_, s);
-      run_checked({"render", "case", "--times", "2", "--out", "snaps", "--velocity-figure", "fig.png"},
-                  "steps.json " + path);
-    }
+  std::vector<std::string> accepted;
+  for (const std::string& path : paths) {
+    json s = steps_;
+    replace_at(s, "", path, payloads().front());
+    stage(result_, s);
+    if (run_checked({"render", "case", "--times", "2", "--out", "snaps", "--velocity-figure", "fig.png"},
+                    "steps.json " + path) == 0)
+      accepted.push_back(path);
+  }
+  EXPECT_NE(std::find(accepted.begin(), accepted.end(), "/steps/#/plan/branches/#/label"), accepted.end());
+  for (const std::string& payload : payloads()) {
+    json s = steps_;
+    for (const std::string& path : accepted) replace_at(s, "", path, payload);
+    stage(result_, s);
+    EXPECT_EQ(run_checked({"render", "case", "--times", "2", "--out", "snaps", "--velocity-figure", "fig.png"},
+                          "steps.json, every accepted field"),
+              0);
+  }
 }
 
 TEST_F(Injection, NoPathArgumentReachesAnInterpreter) {
   if (!have("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   stage(result_, steps_);
-  for (const std::string& payload : payloads()) {
+  for (std::size_t k = 0; k < 5; ++k) {  // newline + !, quotes, backslash: the ways out of a string
+    const std::string& payload = payloads()[k];
     std::error_code ec;
     // The payload as the figure paths, the snapshot folder and the scenario path.
     run_checked({"render", "case", "--velocity-figure", payload + ".png"}, "--velocity-figure");

@@ -361,7 +361,7 @@ TEST_F(Safety, MergeOfSomeShardsWarns) {
 
 TEST_F(Safety, SuiteNamesThatArePathsAreRefused) {
   fs::create_directories(dir_ / "deep" / "er");
-  for (const std::string& name : {"../../escape", "a/b", ".hidden", "\"..\"", "x\\\\y"}) {
+  for (const std::string name : {"../../escape", "a/b", ".hidden", "\"..\"", "x\\\\y"}) {
     const fs::path p = dir_ / "deep" / "er" / "s.yaml";
     spit(p, "name: " + name + "\nplanners: [tracker]\nscenarios:\n  - file: " + kCorridor + "\n");
     const Outcome o = run({"sweep", p.string(), "--out", (dir_ / "deep" / "er" / "out").string(), "--quiet"});
@@ -375,14 +375,14 @@ TEST_F(Safety, SuiteNamesThatArePathsAreRefused) {
 // ---- item 10: numbers and planner parameters checked strictly ----
 
 TEST_F(Safety, SeedsAndNumbersAreParsedStrictly) {
-  for (const std::string& seed : {"-1", "18446744073709551616", "1e23", "0x10", "2^64", "true", "1.5", ""}) {
+  for (const std::string seed : {"-1", "18446744073709551616", "1e23", "0x10", "2^64", "true", "1.5", ""}) {
     const Outcome o = run({"run", kCorridor, "--planner", "tracker", "--seed", seed, "--out", "o"});
     EXPECT_EQ(o.code, 2) << "--seed " << seed << ": " << o.text;
     EXPECT_NE(o.text.find("--seed"), std::string::npos) << o.text;
   }
   EXPECT_FALSE(fs::exists(dir_ / "o"));
   EXPECT_EQ(run({"run", kCorridor, "--planner", "tracker", "--seed", "18446744073709551615", "--out", "o"}).code, 0);
-  for (const std::string& set : {"planner.lookahead=0x10", "planner.lookahead=true", "planner.lookahead=inf",
+  for (const std::string set : {"planner.lookahead=0x10", "planner.lookahead=true", "planner.lookahead=inf",
                                  "planner.lookahead=nan"}) {
     const Outcome o = run({"run", kCorridor, "--planner", "tracker", "--set", set, "--out", "p"});
     EXPECT_EQ(o.code, 2) << set << ": " << o.text;
@@ -391,7 +391,7 @@ TEST_F(Safety, SeedsAndNumbersAreParsedStrictly) {
 }
 
 TEST_F(Safety, StepCountsAboveTheHorizonAreRefused) {
-  for (const std::string& set : {"planner.consensus_steps=30", "planner.warm_start_shift=25"}) {
+  for (const std::string set : {"planner.consensus_steps=30", "planner.warm_start_shift=25"}) {
     const Outcome o = run({"run", kCorridor, "--planner", "cmpc", "--set", set, "--out", "o"});
     EXPECT_EQ(o.code, 2) << set << ": " << o.text;
     EXPECT_NE(o.text.find(set.substr(8, set.find('=') - 8)), std::string::npos) << o.text;
@@ -407,7 +407,7 @@ TEST_F(Safety, StepCountsAboveTheHorizonAreRefused) {
 }
 
 TEST_F(Safety, MisspeltPlannerNamesAndKeysInSuitesAreRefused) {
-  for (const std::string& pp : {"planner_params:\n  trakcer: {lookahead: 2}\n",
+  for (const std::string pp : {"planner_params:\n  trakcer: {lookahead: 2}\n",
                                 "planner_params:\n  tracker: {lookahed: 2}\n",
                                 "planner_params:\n  \"*\": {lookahed: 2}\n",
                                 "planner_params:\n  tracker: {lookahead: 0x10}\n",

@@ -361,8 +361,8 @@ TEST(RenderBounds, DashedLinesAreClippedToTheImage) {
 }
 
 TEST(RenderBounds, SnapshotCostDoesNotGrowWithZoomOrDistance) {
-  const Scenario s = demo_scenario();
-  const RecordedStep step = demo_step(s);
+  const Scenario s = test::demo_scenario();
+  const RecordedStep step = test::demo_step(s);
   RenderOptions o;
   o.width = 256;
   o.height = 256;
