@@ -12,14 +12,12 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "signals.hpp"
 #include "occnav/sweep/sweep.hpp"
 
 namespace occnav::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
 
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
@@ -78,9 +76,24 @@ int sweep(const SweepArgs& a) {
   so.jobs = a.jobs;
   so.shard = Shard::parse(a.shard);
   so.retry_failed = a.retry_failed;
-  so.stop = &g_stop;
+  const CancelScope cancel;  // first SIGINT/SIGTERM: stop at the next control step; second: at once
+  so.stop = &cancel.flag();
   if (!a.quiet) so.on_progress = make_progress_printer("sweep " + suite.name);
-  const auto cases = expand_suite(suite);
+  // Large suites: progress while the cases are expanded, and a signal stops the expansion.
+  const bool tty = isatty(STDERR_FILENO);
+  std::vector<SweepCase> cases;
+  try {
+    cases = expand_suite(suite, [&](std::size_t done, std::size_t total) {
+      if (!a.quiet && total >= 10000 && (done % 10000 == 0 || done == total))
+        std::cerr << (tty ? "\r" : "") << "sweep " << suite.name << ": expanding cases " << done << "/" << total
+                  << (tty ? "" : "\n") << std::flush;
+      return !cancel.requested();
+    });
+  } catch (const ExpansionStopped&) {
+    std::fprintf(stderr, "\noccnav: sweep interrupted while expanding the suite; nothing was run\n");
+    return 130;
+  }
+  if (!a.quiet && tty && cases.size() >= 10000) std::cerr << "\n";
   const std::string dir = a.out.empty() ? "sweeps/" + suite.name : a.out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -90,11 +103,7 @@ int sweep(const SweepArgs& a) {
                                                    std::to_string(so.shard.count)
                                              : std::string()) +
                          ".db";
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const SweepSummary s = run_sweep(suite, cases, db, so);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   std::printf("suite %s: %zu cases, %zu in shard %s, %zu already done, %zu run (%zu failed) in %.1f s\nresults: %s\n",
               suite.name.c_str(), s.cases, s.in_shard, so.shard.text().c_str(), s.skipped, s.ran, s.failed, s.elapsed_s,
               db.c_str());
