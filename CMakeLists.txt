@@ -113,6 +113,22 @@ else()
 endif()
 message(STATUS "occnav: OSMesa renderer ${OCCNAV_HAVE_OSMESA}")
 
+# The HTML report and replay viewer; its JavaScript and CSS are embedded from src/report/*.js|css.
+set(OCCNAV_REPORT_ASSETS)
+foreach(asset replay.js:kReplayJs report.css:kReportCss)
+  string(REPLACE ":" ";" pair ${asset})
+  list(GET pair 0 file)
+  list(GET pair 1 symbol)
+  set(out ${CMAKE_BINARY_DIR}/generated/${file}.cpp)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/src/report/${file} -DOUT=${out} -DNAME=${symbol}
+            -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+    DEPENDS ${CMAKE_SOURCE_DIR}/src/report/${file} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake VERBATIM)
+  list(APPEND OCCNAV_REPORT_ASSETS ${out})
+endforeach()
+occnav_layer(occnav_report DIRS report DEPS occnav_sweep occnav_render)
+target_sources(occnav_report PRIVATE ${OCCNAV_REPORT_ASSETS})
+
 # ---- optional Ipopt oracle (issue: external oracle) ----
 set(OCCNAV_HAVE_IPOPT OFF)
 if(OCCNAV_WITH_IPOPT AND PkgConfig_FOUND)
@@ -132,7 +148,7 @@ endif()
 # ---- the executable ----
 file(GLOB OCCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(occnav ${OCCNAV_CLI_SOURCES})
-target_link_libraries(occnav PRIVATE occnav_core occnav_render CLI11::CLI11 occnav_warnings)
+target_link_libraries(occnav PRIVATE occnav_core occnav_render occnav_report CLI11::CLI11 occnav_warnings)
 
 if(OCCNAV_BUILD_TESTS)
   enable_testing()

@@ -5,10 +5,12 @@ OCCNAV_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OCCNAV_BUILD="${OCCNAV_BUILD:-$OCCNAV_ROOT/build}"
 OCCNAV_JOBS="${OCCNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
-# Debian packages: build tools, libraries (DESIGN.md §6), and the optional renderer, plotter, oracle.
+# Debian packages: build tools, libraries (DESIGN.md §6), and the optional renderer, plotter, oracle,
+# video encoder (ffmpeg) and the browser the report tests run (chromium).
 OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libtbb-dev libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev)
+  libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev
+  ffmpeg chromium)
 
 occnav_install_packages() {
   local missing=()

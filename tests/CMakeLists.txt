@@ -31,10 +31,14 @@ occnav_unit_tests(episode occnav_episode)
 occnav_unit_tests(sweep occnav_sweep)
 occnav_unit_tests(render occnav_render)
 occnav_unit_tests(cli occnav_episode)
+occnav_unit_tests(report occnav_report)
 
 # CLI tests drive the built binary.
 if(TARGET test_cli)
   add_dependencies(test_cli occnav)
+endif()
+if(TARGET test_report)
+  add_dependencies(test_report occnav)  # the browser tests write their pages with the binary
 endif()
 
 # Benchmarks are programs, not tests (tests/bench/).

@@ -5,6 +5,7 @@
 // it: PNG snapshots (paper Fig. 3 style), an ffmpeg video, and with several result folders the
 // paper's Fig. 4 (longitudinal and lateral velocity of each planner, hidden movers marked).
 // Exit 2 when rendering is unavailable (no OSMesa, no ffmpeg, no gnuplot) or an input is bad.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "commands.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
+#include "occnav/render/video.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "occnav/scenario/loader.hpp"
 
@@ -60,9 +62,7 @@ struct LoadedEpisode {
 };
 
 EventKind event_kind(const std::string& s, const fs::path& file) {
-  for (EventKind k : {EventKind::kFirstSeen, EventKind::kMoverStarted, EventKind::kCollision,
-                      EventKind::kClosestApproach, EventKind::kGoalReached})
-    if (s == to_string(k)) return k;
+  if (const auto k = event_kind_from(s)) return *k;
   throw InputError("unknown event kind '" + s + "' in '" + file.string() + "'");
 }
 
@@ -185,8 +185,8 @@ int run(const RenderArgs& a) {
     vo.path = a.video;
     vo.fps = a.fps;
     vo.render = ro;
-    write_episode_video(e.scenario, e.record, vo);
-    std::cout << "wrote " << a.video << " (" << e.record.steps.size() << " frames)\n";
+    const VideoInfo info = write_episode_video(e.scenario, e.record, vo);
+    std::printf("wrote %s (%d frames, %.1f s)\n", a.video.c_str(), info.frames, info.duration_s);
     if (a.times.empty() && !a.events) return 0;
   }
 

@@ -15,6 +15,8 @@
 #include "occnav/planning/registry.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/snapshot.hpp"
+#include "occnav/render/video.hpp"
+#include "occnav/report/html_report.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/sweep/reproduce.hpp"
 
@@ -42,6 +44,23 @@ void write_paper_figures(const std::string& out_dir) {
     eo.record_steps = true;
     const EpisodeResult r = run_episode(scenario, eo);
     if (series.empty()) {
+      // The Fig. 3 episode kept as `occnav run` writes one (the report replays it) and as a video.
+      const std::filesystem::path ep = dir / ("fig3-" + std::string(name)) / "episode";
+      std::filesystem::create_directories(ep);
+      write_file_atomic((ep / "result.json").string(), result_to_json(r, scenario).dump(2) + "\n");
+      write_file_atomic((ep / "trace.csv").string(), trace_to_csv(r.record));
+      write_file_atomic((ep / "steps.json").string(), steps_to_json(r.record).dump() + "\n");
+      if (program_on_path("ffmpeg")) {
+        VideoOptions vo;
+        vo.path = (dir / ("fig3-" + std::string(name) + ".mp4")).string();
+        vo.render.width = 960;
+        vo.render.height = 540;
+        vo.render.follow_extent = 16.0;
+        const VideoInfo info = write_episode_video(scenario, r.record, vo);
+        std::fprintf(stderr, "reproduce: %s (%d frames, %.1f s)\n", vo.path.c_str(), info.frames, info.duration_s);
+      } else {
+        std::cerr << "reproduce: Fig. 3 video skipped: ffmpeg is not on PATH\n";
+      }
       SnapshotOptions so;
       so.times = {8.0, 10.0, 13.0, 17.0};
       so.out_dir = (dir / ("fig3-" + std::string(name))).string();
@@ -112,6 +131,7 @@ Command make_reproduce_command() {
               } catch (const RenderUnavailable& e) {
                 std::cerr << "reproduce: figures skipped: " << e.what() << "\n";
               }
+              std::cerr << "reproduce: " << write_report(o.out_dir) << "\n";
               // The tables last, so a run ends with them on the terminal.
               std::cerr.flush();
               std::cout << "\n" << r.summary_text;

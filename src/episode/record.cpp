@@ -14,4 +14,10 @@ const char* to_string(EventKind k) {
   return "unknown";
 }
 
+std::optional<EventKind> event_kind_from(std::string_view name) {
+  for (EventKind k : kEventKinds)
+    if (name == to_string(k)) return k;
+  return std::nullopt;
+}
+
 }  // namespace occnav

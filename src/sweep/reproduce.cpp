@@ -1,5 +1,5 @@
 #include "occnav/sweep/reproduce.hpp"
-#include "occnav/sweep/scene_family.hpp"
+#include "occnav/sweep/report_summary.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -112,24 +112,6 @@ std::string reduction_sentence(const Table* t, const std::vector<EpisodeRow>* ro
   return s;
 }
 
-std::string paper_table1_md() {
-  return "| Algorithm | Collision | Max Lat. Vel. Variance (m/s) | Peak Lat. Acc. (m/s²) | Avg. Solving Time (ms) |\n"
-         "|:---|:---:|---:|---:|---:|\n"
-         "| Control-Tree | YES | 3.34 | 7.34 | 45.03 |\n"
-         "| Single hypothesis MPC without risk region | YES | 2.27 | 3.67 | 19.84 |\n"
-         "| Single hypothesis MPC with risk region | NO | 3.04 | 7.56 | 21.15 |\n"
-         "| CMPC-0 | NO | 2.55 | 7.01 | 38.01 |\n"
-         "| **CMPC** | **NO** | **1.88** | **3.65** | **40.78** |\n";
-}
-std::string paper_table2_md() {
-  return "| Consensus Segment Length T_c (s) | Max Lat. Vel. Variance (m/s) | Peak Lat. Acc. (m/s²) | Avg. Solving Time (ms) |\n"
-         "|---:|---:|---:|---:|\n"
-         "| 0 | 2.55 | 7.01 | 38.01 |\n"
-         "| 1 | 2.34 | 4.74 | 39.32 |\n"
-         "| 2 | 1.88 | 3.65 | 40.78 |\n"
-         "| 5 | 2.22 | 5.28 | 47.18 |\n";
-}
-
 std::string suites_dir_of(const ReproduceOptions& o) {
   if (!o.suites_dir.empty()) return o.suites_dir;
   std::error_code ec;
@@ -237,19 +219,16 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   fs::create_directories(fs::path(o.out_dir) / "sweeps", ec);
   if (ec) throw InputError(o.out_dir + ": cannot create folder: " + ec.message());
   write_file_atomic((fs::path(o.out_dir) / kMarker).string(), "written by occnav reproduce\n");
+  if (!o.resume) fs::remove_all(fs::path(o.out_dir) / "episodes", ec);  // the notable episodes of an earlier run
 
   const std::string dir = suites_dir_of(o);
   struct Part {
     std::string name, file;
     TableLayout layout;
-    std::vector<std::string> families;
-    std::vector<Table> tables;  // per family
-    std::vector<std::string> reached;  // per family: "goal reached" counts per planner and grid point
-    std::vector<std::vector<EpisodeRow>> rows;  // per family: its episodes (for paired comparisons)
+    std::vector<ReportSection> sections;  // per family
   };
-  std::vector<Part> parts = {{"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, {}, {}},
-                             {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, {}, {}}};
-  std::map<std::string, std::size_t> generated_count;
+  std::vector<Part> parts = {{"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, {}},
+                             {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, {}}};
   for (auto& part : parts) {
     Suite suite = load_suite_file(part.file);
     for (const auto& m : drop_unregistered_planners(suite)) {
@@ -264,9 +243,6 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     if (o.scenes > 0) limit_generated(suite, o.scenes);
     else if (o.quick) limit_generated(suite, 10);
     const auto cases = expand_suite(suite);
-    for (const auto& c : cases)
-      if (std::find(part.families.begin(), part.families.end(), c.family) == part.families.end())
-        part.families.push_back(c.family);
     const std::string db = (fs::path(o.out_dir) / "sweeps" / (part.name + (o.quick ? "-quick" : "") + ".db")).string();
     if (!o.resume)
       for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db + suffix, ec);
@@ -280,43 +256,21 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     res.failed += sum.failed;
     const ResultsDb rdb = ResultsDb::open_existing(db);
     const auto rows = rdb.episodes();
-    for (const auto& fam : part.families) {
-      std::size_t scenes = 0;
-      std::set<std::string> seen;
-      for (const auto& r : rows)
-        if (r.family == fam && seen.insert(r.scenario_hash).second) ++scenes;
-      generated_count[fam] = scenes;
-      TableFilter filter;
-      filter.family = fam;
-      Table t = build_table(rows, part.layout, filter);
-      const std::string stem = part.name + "-" + fam;
+    part.sections = summarize_part(part.name, part.layout, rows);
+    for (const ReportSection& sec : part.sections) {
+      const std::string stem = part.name + "-" + sec.family;
       for (TableFormat f : {TableFormat::kMarkdown, TableFormat::kCsv, TableFormat::kLatex, TableFormat::kJson}) {
         const std::string path = (fs::path(o.out_dir) / (stem + "." + extension(f))).string();
-        write_file_atomic(path, format_table(t, f));
+        write_file_atomic(path, format_table(sec.table, f));
         res.written.push_back(path);
       }
-      part.tables.push_back(std::move(t));
-      std::vector<EpisodeRow> fam_rows;
-      for (const auto& r : rows)
-        if (r.family == fam) fam_rows.push_back(r);
-      part.rows.push_back(std::move(fam_rows));
-      // How many episodes reached the goal: a planner that never collides because it stalls
-      // (the deadlock stop, or the time limit) shows here, not in the collision column.
-      std::vector<std::pair<std::string, std::pair<int, int>>> reached;
-      for (const auto& r : rows) {
-        if (r.family != fam || r.status != "ok") continue;
-        const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
-        auto it = std::find_if(reached.begin(), reached.end(), [&](const auto& e) { return e.first == key; });
-        if (it == reached.end()) it = reached.insert(reached.end(), {key, {0, 0}});
-        for (const auto& [k, v] : r.metrics)
-          if (k == "success") it->second.first += v != 0.0 ? 1 : 0;
-        ++it->second.second;
-      }
-      std::string line = "Goal reached (episodes): ";
-      for (std::size_t i = 0; i < reached.size(); ++i)
-        line += (i ? ", " : "") + reached[i].first + " " + std::to_string(reached[i].second.first) + "/" +
-                std::to_string(reached[i].second.second);
-      part.reached.push_back(line + ".");
+    }
+    if (o.notable_per_kind > 0) {
+      const auto kept = record_notable(pick_notable(rows, cases, o.notable_per_kind), cases, rows,
+                                       (fs::path(o.out_dir) / "episodes").string(), o.episode);
+      log(part.name + ": " + std::to_string(kept.size()) + " notable episodes kept with their steps in " +
+          (fs::path(o.out_dir) / "episodes").string());
+      res.notable.insert(res.notable.end(), kept.begin(), kept.end());
     }
   }
   res.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -347,43 +301,23 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
        "speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
        "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, DESIGN.md §4).\n\n";
 
-  auto family_scope = [&](const std::string& fam, std::size_t scenes) {
-    const auto& generated = SceneFamily::names();
-    return std::find(generated.begin(), generated.end(), fam) != generated.end()
-               ? std::to_string(scenes) + " generated `" + fam + "` scenes"
-               : "the scenario `" + fam + "`";
-  };
   for (const auto& part : parts) {
     const bool t1 = part.layout == TableLayout::kComparison;
     r += t1 ? "## Table I — comparison of approaches\n\n" : "## Table II — consensus segment length\n\n";
-    r += "The paper's numbers (its Table " + std::string(t1 ? "I" : "II") + "):\n\n" + (t1 ? paper_table1_md() : paper_table2_md()) + "\n";
-    for (std::size_t k = 0; k < part.tables.size(); ++k) {
-      const std::string scope = family_scope(part.families[k], generated_count[part.families[k]]);
-      r += "Ours, on " + scope + " (`" + part.name + "-" + part.families[k] + ".{md,csv,tex,json}`):\n\n" +
-           format_table(part.tables[k], TableFormat::kMarkdown) + "\n" + part.reached[k] + "\n\n";
-      res.summary_text += (t1 ? "Table I" : "Table II") + std::string(" — ") + scope + "\n" +
-                          format_table(part.tables[k], TableFormat::kMarkdown) + "\n";
+    r += "The paper's numbers (its Table " + std::string(t1 ? "I" : "II") + "):\n\n" + paper_table_md(part.layout) + "\n";
+    for (const ReportSection& sec : part.sections) {
+      r += "Ours, on " + sec.scope + " (`" + part.name + "-" + sec.family + ".{md,csv,tex,json}`):\n\n" +
+           format_table(sec.table, TableFormat::kMarkdown) + "\n" + sec.goal_reached + "\n\n";
+      res.summary_text += (t1 ? "Table I" : "Table II") + std::string(" — ") + sec.scope + "\n" +
+                          format_table(sec.table, TableFormat::kMarkdown) + "\n";
     }
-    if (part.tables.empty()) r += "Not run: no registered planner.\n\n";
+    if (part.sections.empty()) r += "Not run: no registered planner.\n\n";
   }
 
   r += "## The paper's claims, checked against our run\n\n";
-  const Part& p1 = parts[0];
-  const Part& p2 = parts[1];
-  std::vector<std::string> families = p1.families;
-  for (const auto& f : p2.families)
-    if (std::find(families.begin(), families.end(), f) == families.end()) families.push_back(f);
-  for (const auto& fam : families) {
-    const Table* t1 = nullptr;
-    const Table* t2 = nullptr;
-    const std::vector<EpisodeRow>* e1 = nullptr;
-    for (std::size_t k = 0; k < p1.families.size(); ++k)
-      if (p1.families[k] == fam) t1 = &p1.tables[k], e1 = &p1.rows[k];
-    for (std::size_t k = 0; k < p2.families.size(); ++k)
-      if (p2.families[k] == fam) t2 = &p2.tables[k];
-    const std::string scope = family_scope(fam, generated_count[fam]);
-    r += "### On " + scope + "\n\n";
-    for (const auto& s : evaluate_claims(t1, t2, scope, e1).sentences) r += "- " + s + "\n";
+  for (const FamilyClaims& fc : claims_by_family(parts[0].sections, parts[1].sections)) {
+    r += "### On " + fc.scope + "\n\n";
+    for (const auto& s : fc.claims.sentences) r += "- " + s + "\n";
     r += "\n";
   }
   r += "## How to regenerate\n\n```\nscripts/run" + flags + "            # or: occnav reproduce" + flags + " --out " +

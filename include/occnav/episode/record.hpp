@@ -2,7 +2,9 @@
 // every step's plan and obstacle states so that a renderer can redraw any moment afterwards.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "occnav/core/geometry.hpp"
@@ -40,7 +42,14 @@ struct TraceRow {
 // kStalled: the episode ended early because the robot stood still (speed below
 // EpisodeOptions::stall_speed) for EpisodeOptions::stall_time seconds (a deadlock, not a success).
 enum class EventKind { kFirstSeen, kMoverStarted, kCollision, kClosestApproach, kGoalReached, kStalled };
+// Every kind, in declaration order: readers parse with event_kind_from(), which walks this list,
+// so a kind added here is accepted by every reader of result.json.
+inline constexpr EventKind kEventKinds[] = {EventKind::kFirstSeen,       EventKind::kMoverStarted,
+                                            EventKind::kCollision,       EventKind::kClosestApproach,
+                                            EventKind::kGoalReached,     EventKind::kStalled};
 const char* to_string(EventKind k);
+// The kind written as `name` by to_string(); nullopt for a name no writer emits.
+std::optional<EventKind> event_kind_from(std::string_view name);
 
 struct EpisodeEvent {
   double t = 0.0;

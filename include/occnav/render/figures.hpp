@@ -1,5 +1,5 @@
 // Figures made with external tools, always called without a shell (an argument vector through
-// posix_spawn): the paper's Fig. 4 with gnuplot, and episode videos with ffmpeg.
+// posix_spawn): the paper's Fig. 4 with gnuplot (episode videos: video.hpp).
 #pragma once
 
 #include <string>
@@ -7,6 +7,7 @@
 
 #include "occnav/episode/record.hpp"
 #include "occnav/render/renderer.hpp"
+#include "occnav/render/video.hpp"
 #include "occnav/scenario/scenario.hpp"
 
 namespace occnav {
@@ -34,20 +35,5 @@ void write_velocity_figure(const std::vector<VelocitySeries>& series, const std:
 
 // Times a hidden mover (obstacle with a lateral motion) is first seen in `record`, s.
 std::vector<double> hidden_mover_appearances(const Scenario& scenario, const EpisodeRecord& record);
-
-struct VideoOptions {
-  std::string path;                  // output file, e.g. episode.mp4
-  double fps = 10.0;                 // frames per second of the video (the control rate plays at 1×)
-  int every = 1;                     // use every n-th recorded step
-  RenderOptions render;
-};
-
-// True when `program` is an executable on PATH.
-bool program_on_path(const std::string& program);
-
-// Renders every `every`-th recorded step into a temporary folder and assembles them with ffmpeg
-// (H.264, yuv420p). Throws RenderUnavailable when ffmpeg is not on PATH or the build has no
-// renderer (checked before any frame is drawn), InputError when ffmpeg fails.
-void write_episode_video(const Scenario& scenario, const EpisodeRecord& record, const VideoOptions& options);
 
 }  // namespace occnav

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "occnav/sweep/notable.hpp"
 #include "occnav/sweep/sweep.hpp"
 #include "occnav/sweep/table.hpp"
 
@@ -25,12 +26,15 @@ struct ReproduceOptions {
   std::function<void(const std::string&)> log;            // progress messages; may be empty
   std::function<void(const SweepProgress&)> on_progress;  // per-episode progress; may be empty
   EpisodeFunction episode;         // empty: run_episode (tests substitute fakes)
+  // Notable episodes per suite kept with their steps (notable.hpp) into OUT/episodes/.
+  std::size_t notable_per_kind = 2;  // 0: none
 };
 
 struct ReproduceResult {
   std::string report_path;
   std::vector<std::string> missing_planners;
   std::vector<std::string> written;  // every file written
+  std::vector<NotableEpisode> notable;  // kept with their steps, in OUT/episodes/<case id>/
   std::string summary_text;          // both tables (Markdown) for the terminal
   std::size_t episodes = 0, failed = 0;
   double elapsed_s = 0.0;

@@ -79,8 +79,6 @@ std::string velocity_plot_script(const std::string& terminal, const std::string&
 
 }  // namespace
 
-bool program_on_path(const std::string& program) { return !render_detail::find_on_path(program).empty(); }
-
 std::vector<double> hidden_mover_appearances(const Scenario& scenario, const EpisodeRecord& record) {
   std::vector<double> times;
   for (const EpisodeEvent& e : record.events)
@@ -146,36 +144,6 @@ void write_velocity_figure(const std::vector<VelocitySeries>& series, const std:
 
   const render_detail::ProcessResult r = render_detail::run_program({"gnuplot", script_path});
   if (r.exit_code != 0) throw InputError("gnuplot failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
-}
-
-void write_episode_video(const Scenario& scenario, const EpisodeRecord& record, const VideoOptions& o) {
-  if (o.path.empty()) throw InputError("video: no output path");
-  if (!(o.fps > 0.0) || o.every < 1) throw InputError("video: fps must be > 0 and every ≥ 1");
-  if (!program_on_path("ffmpeg"))
-    throw RenderUnavailable("video unavailable: ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
-  auto renderer = make_renderer();
-  if (!renderer->available()) throw RenderUnavailable(renderer->description());
-  if (record.steps.empty()) throw InputError("video: no recorded steps to render");
-
-  // Frames, numbered from 0 without gaps (ffmpeg's image2 demuxer needs that).
-  render_detail::TempDir tmp("video");
-  int frame = 0;
-  for (int i = 0; i < static_cast<int>(record.steps.size()); i += o.every) {
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%06d.png", frame++);
-    render_step_png(*renderer, scenario, record, i, o.render, tmp.path() + name);
-  }
-  char fps[32];
-  std::snprintf(fps, sizeof fps, "%g", o.fps);
-  std::vector<std::string> argv = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-framerate", fps,
-                                   "-i", tmp.path() + "/frame_%06d.png",
-                                   // H.264 in yuv420p needs even sizes.
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"};
-  const std::string ext = lower_extension(o.path);
-  if (ext == ".mp4" || ext == ".mkv" || ext == ".mov") argv.insert(argv.end(), {"-c:v", "libx264", "-pix_fmt", "yuv420p"});
-  argv.push_back(o.path);
-  const render_detail::ProcessResult r = render_detail::run_program(argv);
-  if (r.exit_code != 0) throw InputError("ffmpeg failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
 }
 
 }  // namespace occnav

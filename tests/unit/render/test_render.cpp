@@ -7,6 +7,10 @@
 // the tests render into DIR, for looking at.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +20,9 @@
 #include "occnav/render/figures.hpp"
 #include "occnav/render/renderer.hpp"
 #include "occnav/render/snapshot.hpp"
+#include "occnav/render/video.hpp"
+
+extern char** environ;
 
 namespace occnav {
 namespace {
@@ -317,18 +324,93 @@ TEST(Render, VelocityFigure) {
   EXPECT_THROW(write_velocity_figure(series, {}, o), InputError);
 }
 
-TEST(Render, VideoNeedsFfmpeg) {
-  if (program_on_path("ffmpeg")) GTEST_SKIP() << "ffmpeg is installed; the message path is not reachable";
-  const Scenario s = test::demo_scenario();
+// Runs argv (no shell) and returns its stdout; "" when it cannot run.
+std::string capture(const std::vector<std::string>& argv, const fs::path& out_file) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return "";
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream in(out_file);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// 25 steps of the demo episode, the robot moving 0.1 m a step.
+EpisodeRecord demo_record(const Scenario& s) {
   EpisodeRecord rec;
-  VideoOptions o;
-  o.path = (temp_dir("video") / "e.mp4").string();
-  try {
-    write_episode_video(s, rec, o);
-    FAIL() << "expected RenderUnavailable";
-  } catch (const RenderUnavailable& e) {
-    EXPECT_NE(std::string(e.what()).find("ffmpeg is not on PATH"), std::string::npos);
+  for (int i = 0; i < 25; ++i) {
+    RecordedStep st = test::demo_step(s);
+    st.t = 0.1 * i;
+    st.pose.p.x = 3.0 + 0.1 * i;
+    rec.steps.push_back(st);
   }
+  return rec;
+}
+
+TEST(Render, VideoNeedsFfmpeg) {
+  const Scenario s = test::demo_scenario();
+  const EpisodeRecord rec = demo_record(s);
+  const fs::path dir = temp_dir("video");
+  VideoOptions o;
+  o.path = (dir / "e.mp4").string();
+  o.fps = 10.0;
+  o.render.width = 160;
+  o.render.height = 120;
+
+  // Without ffmpeg on PATH: a clear message, nothing written.
+  {
+    const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+    setenv("PATH", dir.c_str(), 1);
+    try {
+      write_episode_video(s, rec, o);
+      ADD_FAILURE() << "expected RenderUnavailable";
+    } catch (const RenderUnavailable& e) {
+      EXPECT_NE(std::string(e.what()).find("ffmpeg is not on PATH"), std::string::npos);
+    }
+    setenv("PATH", saved.c_str(), 1);
+    EXPECT_FALSE(fs::exists(o.path));
+  }
+  if (!program_on_path("ffmpeg") || !program_on_path("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not on PATH";
+  REQUIRE_RENDERER(renderer);
+
+  // 25 steps at 10 fps: 25 frames, 2.5 s, the frame size of the render options.
+  const VideoInfo info = write_episode_video(s, rec, o);
+  EXPECT_EQ(info.frames, 25);
+  EXPECT_DOUBLE_EQ(info.duration_s, 2.5);
+  const std::string probe =
+      capture({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+               "stream=codec_name,width,height,nb_read_frames,pix_fmt:format=duration", "-of", "default=nw=1", o.path},
+              dir / "probe.txt");
+  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("height=120"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;
+  EXPECT_NE(probe.find("nb_read_frames=25"), std::string::npos) << probe;
+  const auto d = probe.find("duration=");
+  ASSERT_NE(d, std::string::npos) << probe;
+  EXPECT_NEAR(std::stod(probe.substr(d + 9)), 2.5, 0.05) << probe;
+  // No temporary file left beside it.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".mp4";
+  EXPECT_EQ(files, 1);
+
+  // Every other step: 13 frames.
+  o.every = 2;
+  o.path = (dir / "half.mp4").string();
+  EXPECT_EQ(write_episode_video(s, rec, o).frames, 13);
+
+  // ffmpeg refusing the output (a folder that does not exist): InputError with its message, no file.
+  o.path = (dir / "missing" / "e.mp4").string();
+  EXPECT_THROW(write_episode_video(s, rec, o), InputError);
+  EXPECT_FALSE(fs::exists(dir / "missing"));
 }
 
 }  // namespace
