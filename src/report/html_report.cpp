@@ -263,10 +263,10 @@ std::string html_escape(const std::string& text) {
 
 std::string replay_page(const ReplayEpisode& e) {
   std::string h = page_head("occnav replay: " + e.title);
-  h += replay_block(e, true);
   h += "<h1>" + html_escape(e.title) + "</h1>\n<p class=\"meta\">status " + html_escape(e.result.value("status", std::string("?"))) +
        "; play, pause, step or drag the slider; click the plot to jump. URL options: <code>#t=10</code>, "
        "<code>#play</code>, <code>#view=X,Y,WIDTH</code>.</p>\n";
+  h += replay_block(e, true);
   h += metrics_table(e.result);
   return h + page_tail();
 }

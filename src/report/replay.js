@@ -92,18 +92,18 @@
     if (this.index >= s.length - 1) this.seekIndex(0);
     this.playing = true;
     this.root.querySelector('.play').textContent = '\u275a\u275a pause';
-    var last = null;
-    function frame(now) {
+    // Timers rather than animation frames: they run in background tabs and under a headless
+    // browser's virtual time alike; the clock is performance.now().
+    var last = performance.now();
+    function tick() {
       if (!self.playing) return;
-      if (last !== null) {
-        var t = self.time + self.rate * (now - last) / 1000;
-        if (t >= s[s.length - 1].t) { self.seekTime(t); self.pause(); return; }
-        self.seekTime(t);
-      }
+      var now = performance.now(), t = self.time + self.rate * (now - last) / 1000;
       last = now;
-      requestAnimationFrame(frame);
+      if (t >= s[s.length - 1].t) { self.seekTime(t); self.pause(); return; }
+      self.seekTime(t);
+      setTimeout(tick, 40);
     }
-    requestAnimationFrame(frame);
+    setTimeout(tick, 40);
   };
   // World → canvas pixels for the current step: a fixed window, or following the robot and
   // looking ahead along the reference path (as the snapshots do).
