@@ -210,7 +210,7 @@ std::string replay_block(const ReplayEpisode& e, bool first) {
 
 std::string metrics_table(const json& result) {
   std::string h = "<table class=\"metrics\"><tr><th>metric</th><th>value</th></tr>\n";
-  const json metrics = result.value("metrics", json::object());
+  const json metrics = result.is_object() ? result.value("metrics", json::object()) : json::object();
   for (const auto& [k, v] : metrics.items())
     h += "<tr><td>" + html_escape(k) + "</td><td class=\"num\" data-metric=\"" + html_escape(k) + "\">" +
          html_escape(v.is_number_float() ? fmt("%.4g", v.get<double>()) : v.dump()) + "</td></tr>\n";
@@ -263,7 +263,7 @@ std::string html_escape(const std::string& text) {
 
 std::string replay_page(const ReplayEpisode& e) {
   std::string h = page_head("occnav replay: " + e.title);
-  h += "<h1>" + html_escape(e.title) + "</h1>\n<p class=\"meta\">status " + html_escape(e.result.value("status", std::string("?"))) +
+  h += "<h1>" + html_escape(e.title) + "</h1>\n<p class=\"meta\">status " + html_escape(e.result.is_object() ? e.result.value("status", std::string("?")) : "?") +
        "; play, pause, step or drag the slider; click the plot to jump. URL options: <code>#t=10</code>, "
        "<code>#play</code>, <code>#view=X,Y,WIDTH</code>.</p>\n";
   h += replay_block(e, true);
