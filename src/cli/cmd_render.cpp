@@ -177,8 +177,16 @@ int run(const RenderArgs& a) {
   if (!renderer->available()) throw RenderUnavailable(renderer->description());
   if (!a.video.empty() && !program_on_path("ffmpeg"))
     throw RenderUnavailable("video unavailable: ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
-  const LoadedEpisode e = load_episode(a.dirs.front(), a.scenario, true);
-  if (e.record.steps.empty()) throw InputError("'" + a.dirs.front() + "/steps.json' has no steps");
+  LoadedEpisode e = load_episode(a.dirs.front(), a.scenario, true);
+  if (e.record.steps.empty()) {
+    // An episode that ended before its first plan (an error at t = 0) recorded no step: draw the
+    // start (robot at its start pose, every obstacle where the scenario puts it, none seen yet).
+    std::cout << "no steps recorded (the episode ended before its first plan); rendering the start\n";
+    RecordedStep start;
+    start.pose = e.scenario.robot.start;
+    for (const ObstacleSpec& o : e.scenario.obstacles) start.obstacles.push_back({o.box, false, false});
+    e.record.steps.push_back(start);
+  }
 
   if (!a.video.empty()) {
     VideoOptions vo;

@@ -46,7 +46,10 @@ class RenderEndings : public testing::TempDirTest {
       return result;
     }
     EXPECT_EQ(render.code(), 0) << render.text;
-    EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshot_t000.50.png")) << render.text;
+    // The last step at or before t = 0.5 s: the one at 0.5 s, or the start when none was recorded.
+    EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshot_t000.50.png") ||
+                fs::exists(out / "snapshots" / "snapshot_t000.00.png"))
+        << render.text;
     rendered_ = true;
     return result;
   }
@@ -103,10 +106,13 @@ TEST_F(RenderEndings, TimeLimit) {
 }
 
 TEST_F(RenderEndings, Error) {
-  // A wall-clock limit far below one control step's cost ends the episode with an error status.
+  // A wall-clock limit far below one control step's cost ends the episode with an error status
+  // before its first plan: no step is recorded, and render draws the start.
   const auto r = run_and_render(scenario("err", "obstacles:\n  - {name: Box, center: [6, 3]}\n"),
                                 {"--wall-clock-limit", "1e-9"});
   EXPECT_EQ(r["status"].get<std::string>().rfind("error:", 0), 0u) << r["status"];
+  if (rendered_ && r["metrics"]["steps"].get<long>() == 0)
+    EXPECT_TRUE(fs::exists(dir_ / "err-out" / "snapshots" / "snapshot_t000.00.png"));
 }
 
 }  // namespace
