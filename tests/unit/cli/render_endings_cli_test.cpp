@@ -111,8 +111,9 @@ TEST_F(RenderEndings, Error) {
   const auto r = run_and_render(scenario("err", "obstacles:\n  - {name: Box, center: [6, 3]}\n"),
                                 {"--wall-clock-limit", "1e-9"});
   EXPECT_EQ(r["status"].get<std::string>().rfind("error:", 0), 0u) << r["status"];
-  if (rendered_ && r["metrics"]["steps"].get<long>() == 0)
+  if (rendered_ && r["metrics"]["steps"].get<long>() == 0) {
     EXPECT_TRUE(fs::exists(dir_ / "err-out" / "snapshots" / "snapshot_t000.00.png"));
+  }
 }
 
 }  // namespace
