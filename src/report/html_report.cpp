@@ -152,7 +152,13 @@ std::string strip_plot(const ReportSection& sec, const std::string& metric, cons
   s << "<figure><svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
     << ' ' << H << "\" data-metric=\"" << metric << "\" font-family=\"sans-serif\" font-size=\"10\">";
   s << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"#fff\"/>";
-  const double tick = std::pow(10.0, std::floor(std::log10((hi - lo) / 3.0)));
+  // A 1, 2 or 5 × 10^k tick giving at most six labels.
+  double tick = std::pow(10.0, std::floor(std::log10((hi - lo) / 6.0)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if ((hi - lo) / (m * tick) <= 6.0) {
+      tick *= m;
+      break;
+    }
   for (double v = std::ceil(lo / tick) * tick; v <= hi; v += tick)
     s << "<line x1=\"" << X0 << "\" x2=\"" << X1 << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
       << "\" stroke=\"#e4e4e4\"/><text x=\"" << X0 - 4 << "\" y=\"" << Y(v) + 3 << "\" text-anchor=\"end\">"
@@ -175,7 +181,10 @@ std::string strip_plot(const ReportSection& sec, const std::string& metric, cons
         << "\" y1=\"" << Y(iv.estimate) << "\" y2=\"" << Y(iv.estimate) << "\" stroke=\"#111\" stroke-width=\"2.2\""
         << " data-mean=\"" << fmt("%.17g", iv.estimate) << "\"/>";
     }
-    s << "<text transform=\"translate(" << cx + 3 << ',' << Y1 + 8 << ") rotate(35)\">" << html_escape(key) << "</text>";
+    std::string shown = key;  // "cmpc[consensus_steps=8]" → "cmpc N_c=8", to fit under its column
+    if (const auto p = shown.find("[consensus_steps="); p != std::string::npos)
+      shown = shown.substr(0, p) + " N_c=" + shown.substr(p + 17, shown.size() - p - 18);
+    s << "<text transform=\"translate(" << cx + 3 << ',' << Y1 + 8 << ") rotate(35)\">" << html_escape(shown) << "</text>";
   }
   s << "<line x1=\"" << X0 << "\" x2=\"" << X0 << "\" y1=\"" << Y0 << "\" y2=\"" << Y1 << "\" stroke=\"#333\"/>";
   s << "<line x1=\"" << X0 << "\" x2=\"" << X1 << "\" y1=\"" << Y1 << "\" y2=\"" << Y1 << "\" stroke=\"#333\"/>";

@@ -258,7 +258,8 @@
     this.plotT0 = t0; this.plotX0 = X0; this.plotSx = sx;
     function X(t) { return X0 + (t - t0) * sx; } function Y(y) { return Y1 - (y - lo) * sy; }
     ctx.strokeStyle = '#ddd'; ctx.lineWidth = 1; ctx.fillStyle = '#444'; ctx.font = '11px sans-serif';
-    var step = Math.pow(10, Math.floor(Math.log10((hi - lo) / 3)));
+    var step = Math.pow(10, Math.floor(Math.log10((hi - lo) / 5)));
+    [1, 2, 5, 10].some(function (m) { if ((hi - lo) / (m * step) <= 5) { step *= m; return true; } return false; });
     for (var y = Math.ceil(lo / step) * step; y <= hi; y += step) {
       ctx.beginPath(); ctx.moveTo(X0, Y(y)); ctx.lineTo(X1, Y(y)); ctx.stroke(); ctx.fillText(y.toFixed(step < 1 ? 1 : 0), 4, Y(y) + 4);
     }
