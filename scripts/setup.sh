@@ -6,11 +6,12 @@ OCCNAV_BUILD="${OCCNAV_BUILD:-$OCCNAV_ROOT/build}"
 OCCNAV_JOBS="${OCCNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 
 # Debian packages: build tools, libraries (docs/DESIGN.md §6), the optional renderer, plotter, oracle,
-# the Python package's bindings, tests and example plots, and the single-node Slurm cluster of the
-# cluster test.
+# video encoder (ffmpeg) and the browser the report tests run (chromium), the Python package's
+# bindings, tests and example plots, and the single-node Slurm cluster of the cluster test.
 OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libtbb-dev libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev
+  ffmpeg chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   slurm-wlm munge)
 

@@ -31,6 +31,7 @@ occnav_unit_tests(episode occnav_episode)
 occnav_unit_tests(sweep occnav_sweep)
 occnav_unit_tests(render occnav_render)
 occnav_unit_tests(cli occnav_episode)
+occnav_unit_tests(report occnav_report)
 
 # CLI tests drive the built binary.
 if(TARGET test_cli)
@@ -38,6 +39,9 @@ if(TARGET test_cli)
   if(OCCNAV_HAVE_OSMESA)  # the render-module tests need to know whether the build has one
     target_compile_definitions(test_cli PRIVATE OCCNAV_HAVE_OSMESA=1)
   endif()
+endif()
+if(TARGET test_report)
+  add_dependencies(test_report occnav)  # the browser tests write their pages with the binary
 endif()
 
 # Benchmarks are programs, not tests (tests/bench/).

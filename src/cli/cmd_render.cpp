@@ -19,6 +19,7 @@
 #include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
+#include "occnav/render/video.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "occnav/scenario/loader.hpp"
 
@@ -70,9 +71,7 @@ struct LoadedEpisode {
 };
 
 EventKind event_kind(const std::string& s, const fs::path& file) {
-  for (EventKind k : {EventKind::kFirstSeen, EventKind::kMoverStarted, EventKind::kCollision,
-                      EventKind::kClosestApproach, EventKind::kGoalReached})
-    if (s == to_string(k)) return k;
+  if (const auto k = event_kind_from(s)) return *k;
   throw InputError("unknown event kind '" + s + "' in '" + file.string() + "'");
 }
 
@@ -245,16 +244,24 @@ int run(const RenderArgs& a) {
   if (!renderer->available()) throw RenderUnavailable(renderer->description());
   if (!a.video.empty() && !program_on_path("ffmpeg"))
     throw RenderUnavailable("video unavailable: ffmpeg is not on PATH (Debian: apt-get install ffmpeg)");
-  const LoadedEpisode e = load_episode(a.dirs.front(), a.scenario, true);
-  if (e.record.steps.empty()) throw InputError("'" + a.dirs.front() + "/steps.json' has no steps");
+  LoadedEpisode e = load_episode(a.dirs.front(), a.scenario, true);
+  if (e.record.steps.empty()) {
+    // An episode that ended before its first plan (an error at t = 0) recorded no step: draw the
+    // start (robot at its start pose, every obstacle where the scenario puts it, none seen yet).
+    std::cout << "no steps recorded (the episode ended before its first plan); rendering the start\n";
+    RecordedStep start;
+    start.pose = e.scenario.robot.start;
+    for (const ObstacleSpec& o : e.scenario.obstacles) start.obstacles.push_back({o.box, false, false});
+    e.record.steps.push_back(start);
+  }
 
   if (!a.video.empty()) {
     VideoOptions vo;
     vo.path = a.video;
     vo.fps = a.fps;
     vo.render = ro;
-    write_episode_video(e.scenario, e.record, vo);
-    std::cout << "wrote " << a.video << " (" << e.record.steps.size() << " frames)\n";
+    const VideoInfo info = write_episode_video(e.scenario, e.record, vo);
+    std::printf("wrote %s (%d frames, %.1f s)\n", a.video.c_str(), info.frames, info.duration_s);
     if (a.times.empty() && !a.events) return 0;
   }
 
