@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -235,6 +236,11 @@ ResultsDb ResultsDb::open_for_suite(const std::string& path, const std::string& 
   }
   if (existed && has_table(db.db_, "meta") && db.meta("format") != kFormat)
     throw InputError(path + ": not an occnav results database (format '" + db.meta("format") + "')");
+  // Another suite's database is refused before anything (not even the journal mode) changes.
+  if (existed && has_table(db.db_, "meta") && db.suite_hash() != suite_hash)
+    throw InputError(path + ": holds results of suite '" + db.suite_name() + "' (hash " + db.suite_hash() +
+                     "), not of this suite '" + suite_name + "' (hash " + suite_hash +
+                     "); use another --out folder or remove the database");
   // WAL while the sweep runs: readers do not block the writer; with synchronous=NORMAL a
   // committed episode survives a killed process (only a power loss can drop the last commits).
   exec(db.db_, "PRAGMA journal_mode=WAL");
@@ -309,7 +315,12 @@ std::string ResultsDb::meta(const std::string& key) const {
 }
 std::string ResultsDb::suite_name() const { return meta("suite_name"); }
 std::string ResultsDb::suite_hash() const { return meta("suite_hash"); }
-std::size_t ResultsDb::case_count() const { return static_cast<std::size_t>(std::stoull("0" + meta("case_count"))); }
+std::size_t ResultsDb::case_count() const {
+  const std::string text = meta("case_count");
+  std::size_t n = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  return ec == std::errc() && ptr == text.data() + text.size() ? n : 0;  // absent or not a count: unknown
+}
 
 std::set<std::string> ResultsDb::finished_case_ids(bool include_failed) const {
   std::lock_guard lock(*mutex_);

@@ -368,12 +368,17 @@ TEST(RenderBounds, SnapshotCostDoesNotGrowWithZoomOrDistance) {
   o.height = 256;
   o.view = ViewWindow{step.pose.p, 14.0};
   const std::size_t normal = compose_snapshot({s, step, {}}, o).vertices().size();
-  o.view = ViewWindow{step.pose.p, 1e-5};  // 25 million px per metre
+  // Zooming in 100 times more does not add vertices: the count is bounded by what is drawn
+  // (circles at most 256 segments, dashes clipped to the image), not by the pixel lengths.
+  o.view = ViewWindow{step.pose.p, 1e-3};
   const std::size_t zoomed = compose_snapshot({s, step, {}}, o).vertices().size();
+  o.view = ViewWindow{step.pose.p, 1e-7};
+  const std::size_t zoomed_more = compose_snapshot({s, step, {}}, o).vertices().size();
   o.view = ViewWindow{{1e9, -1e9}, 14.0};  // far from everything
   const std::size_t far = compose_snapshot({s, step, {}}, o).vertices().size();
-  EXPECT_LT(zoomed, 4 * normal + 10000) << normal;
-  EXPECT_LT(far, 4 * normal + 10000) << normal;
+  EXPECT_LE(zoomed_more, zoomed + zoomed / 10 + 100) << zoomed;
+  EXPECT_LT(zoomed, 20 * normal) << normal;
+  EXPECT_LE(far, normal + normal / 10 + 100) << normal;
 }
 
 }  // namespace
