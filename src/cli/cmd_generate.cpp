@@ -55,7 +55,7 @@ Command make_generate_command() {
   return {"generate", [](CLI::App& app) -> std::function<int()> {
             auto a = std::make_shared<GenerateArgs>();
             CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing)");
-            sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere) or crossing (the paper's kind)");
+            sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere), crossing (the paper's kind) or robust (varied kinds)");
             sub->add_option("--seed", a->seed, "Generator seed");
             sub->add_option("--param", a->params,
                             "Generator parameter KEY=VALUE. corridor: length, width, density, movers, speed_min, "

@@ -157,7 +157,11 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
       else if (st.collided && sim.stop_on_collision) stop_reason = "collision";
       else if (st.physics_step >= max_physics_steps) stop_reason = "time limit";
       else if (options.stall_time > 0.0 && t - stall_since >= options.stall_time) {
-        rec.events.push_back({t, EventKind::kStalled, -1, "stood still"});
+        int nearest = -1;  // the clearance when it fires: a stall with room to move is a planner failure
+        const double c = clearance_of(vehicle.footprint(), world, &nearest);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "stood still, clearance %.3f m", c);
+        rec.events.push_back({t, EventKind::kStalled, nearest, buf});
         stop_reason = "stalled";
       }
       else if (options.wall_clock_limit_s > 0.0 && on_control_step &&

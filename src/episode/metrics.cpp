@@ -46,6 +46,12 @@ EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scen
           m.first_collision_obstacle = scenario.obstacles[e.obstacle].name;
       }
       ++m.collision_count;
+      if (e.obstacle >= 0 && e.obstacle < static_cast<int>(scenario.obstacles.size())) {
+        if (scenario.obstacles[e.obstacle].motion) m.collision_mover = true;
+        else m.collision_static = true;
+      }
+    } else if (e.kind == EventKind::kStalled) {
+      m.stalled = true;
     } else if (e.kind == EventKind::kGoalReached && !m.success) {
       m.success = true;
       m.time_to_goal = e.t;
@@ -99,6 +105,8 @@ EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scen
   m.min_clearance = std::numeric_limits<double>::infinity();
   for (const auto& r : trace) m.min_clearance = std::min(m.min_clearance, r.clearance);
   if (m.collision) m.min_clearance = 0.0;
+  // The final row is the state the stall rule fired on (the episode stops there).
+  if (m.stalled) m.stall_clearance = std::isfinite(trace.back().clearance) ? trace.back().clearance : 1e9;
   for (std::size_t i = 1; i < trace.size(); ++i) m.path_length += distance(trace[i - 1].pose.p, trace[i].pose.p);
   m.duration = trace.back().t - trace.front().t;
   m.mean_speed = m.duration > 0.0 ? m.path_length / m.duration : 0.0;
@@ -131,6 +139,10 @@ std::vector<std::pair<std::string, double>> EpisodeMetrics::numeric() const {
       {"converged_fraction", converged_fraction},
       {"fallback_count", static_cast<double>(fallback_count)},
       {"steps", static_cast<double>(steps)},
+      {"collision_mover", collision_mover ? 1.0 : 0.0},
+      {"collision_static", collision_static ? 1.0 : 0.0},
+      {"stalled", stalled ? 1.0 : 0.0},
+      {"stall_clearance", stall_clearance},
   };
 }
 

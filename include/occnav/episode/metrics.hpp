@@ -29,6 +29,10 @@ struct EpisodeMetrics {
   double iterations_mean = 0.0;       // solver (ADMM) iterations per step
   double converged_fraction = 0.0;    // steps whose solve converged
   int fallback_count = 0;             // steps that used the fallback
+  bool collision_mover = false;       // contact with an obstacle that has a motion (a mover)
+  bool collision_static = false;      // contact with a static obstacle
+  bool stalled = false;               // ended by the stall rule (stood still for the stall time)
+  double stall_clearance = -1.0;      // footprint clearance when the stall rule fired, m; -1 without
   int steps = 0;                      // control steps
 
   // (key, value) in a fixed order; booleans as 0/1. Keys are the ones DESIGN.md §4 names.

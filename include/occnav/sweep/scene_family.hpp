@@ -3,6 +3,8 @@
 //   corridor  an occluded, obstacle-dense corridor with blocks placed anywhere (generator.hpp)
 //   crossing  the paper's kind of scene: occluder/mover pairs by a route with room to swing out
 //             (crossing_generator.hpp)
+//   robust    varied scenes of many kinds (bends, turns, gaps, parking, clutter, hairpins ...),
+//             robots, sensors, rates and frames (robust_generator.hpp)
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include "occnav/scenario/scenario.hpp"
 #include "occnav/sweep/crossing_generator.hpp"
 #include "occnav/sweep/generator.hpp"
+#include "occnav/sweep/robust_generator.hpp"
 
 namespace occnav {
 
@@ -34,6 +37,7 @@ class SceneFamily {
   std::string name_ = "corridor";
   CorridorParams corridor_;
   CrossingParams crossing_;
+  RobustParams robust_;
 };
 
 }  // namespace occnav
