@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "occnav/episode/result_io.hpp"
+#include "occnav/sweep/robustness_table.hpp"
 #include "occnav/sweep/table.hpp"
 
 namespace occnav::cli {
@@ -25,7 +26,7 @@ Command make_table_command() {
             auto a = std::make_shared<TableArgs>();
             CLI::App* sub = app.add_subcommand("table", "Print the paper's tables from a results database");
             sub->add_option("db", a->db, "Results database")->required();
-            sub->add_option("--layout", a->layout, "comparison (Table I) or ablation (Table II)");
+            sub->add_option("--layout", a->layout, "comparison (Table I), ablation (Table II) or robustness (goal, collisions, stalls, fallbacks)");
             sub->add_option("--format", a->format, "md, csv, tex or json");
             sub->add_option("--family", a->family, "Only this scenario family (crossing, corridor, or a scenario name)");
             sub->add_option("--scenario", a->scenario, "Only this scenario");
@@ -43,7 +44,11 @@ Command make_table_command() {
                   throw InputError("--out '" + a->out + "' exists (use --force to replace it)");
               }
               const ResultsDb db = ResultsDb::open_existing(a->db);
-              const std::string text = format_table(build_table(db.episodes(), layout, {a->family, a->scenario}), format);
+              const TableFilter filter{a->family, a->scenario};
+              const std::string text =
+                  layout == TableLayout::kRobustness
+                      ? format_robustness_table(build_robustness_table(db.episodes(), filter), format)
+                      : format_table(build_table(db.episodes(), layout, filter), format);
               if (a->out.empty()) std::cout << text;
               else write_file_atomic(a->out, text);
               return 0;

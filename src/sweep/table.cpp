@@ -137,7 +137,8 @@ nlohmann::ordered_json interval_json(const Interval& iv) {
 TableLayout parse_table_layout(const std::string& t) {
   if (t == "comparison") return TableLayout::kComparison;
   if (t == "ablation") return TableLayout::kAblation;
-  throw InputError("--layout: '" + t + "' is not one of comparison, ablation");
+  if (t == "robustness") return TableLayout::kRobustness;
+  throw InputError("--layout: '" + t + "' is not one of comparison, ablation, robustness");
 }
 
 TableFormat parse_table_format(const std::string& t) {
@@ -164,6 +165,8 @@ std::string group_key(const EpisodeRow& row) {
 }
 
 Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, const TableFilter& filter) {
+  if (layout == TableLayout::kRobustness)
+    throw InputError("table: the robustness layout has its own columns (build_robustness_table)");
   Table table;
   table.layout = layout;
   table.filter = filter;

@@ -14,9 +14,10 @@
 
 namespace occnav {
 
-enum class TableLayout { kComparison, kAblation };
+// kRobustness is built by build_robustness_table (robustness_table.hpp).
+enum class TableLayout { kComparison, kAblation, kRobustness };
 enum class TableFormat { kMarkdown, kCsv, kLatex, kJson };
-TableLayout parse_table_layout(const std::string& text);  // "comparison" | "ablation"
+TableLayout parse_table_layout(const std::string& text);  // "comparison" | "ablation" | "robustness"
 TableFormat parse_table_format(const std::string& text);  // "md" | "csv" | "tex" | "json"
 const char* extension(TableFormat f);                     // "md", "csv", "tex", "json"
 
