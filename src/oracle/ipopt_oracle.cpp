@@ -166,11 +166,12 @@ void CmpcNlp::constraints(const double* x, double* g) const {
         else g[r] = xk[kItheta] - th - xk[kIw] * dt;
         break;
       }
-      case RowKind::kCircle: {  // eqs. (Gobs), (Grisk): r² − ‖p − c‖²
+      case RowKind::kCircle: {  // eqs. (Gobs), (Grisk): r(k+1)² − ‖p − c(k+1)‖²
         const solver::MovingCircle& c = p_.branches[z].circles[row.component];
         const Eigen::Vector2d ck = c.centre_at(k + 1, dt);
+        const double rk = c.radius_at(k + 1, dt);
         const double dx = xk[kIpx] - ck.x(), dy = xk[kIpy] - ck.y();
-        g[r] = c.r * c.r - (dx * dx + dy * dy);
+        g[r] = rk * rk - (dx * dx + dy * dy);
         break;
       }
       case RowKind::kCurvature:

@@ -39,13 +39,29 @@ void obstacles_in_range(const Observation& obs, double range, std::vector<int>& 
 }
 
 void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
-                           solver::BranchSpec& b) {
-  for (int i = 0; i < static_cast<int>(order.size()) && i < room; ++i) {
-    const auto& o = obs.obstacles[order[i]];
+                           double range, solver::BranchSpec& b) {
+  // Every obstacle's cover circles within range, nearest surface first (ties keep `order`).
+  struct Piece {
+    Circle c;
+    Vec2 vel;
+    double dist;
+  };
+  std::vector<Piece> pieces;
+  std::vector<Circle> cover;
+  for (int idx : order) {
+    const auto& o = obs.obstacles[idx];
+    box_cover(o.box, o.bound.r, cover);
+    for (const Circle& c : cover) {
+      const double d = distance(c.c, obs.pose.p) - c.r;
+      if (cover.size() == 1 || d <= range) pieces.push_back({c, o.velocity, d});
+    }
+  }
+  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& p, const Piece& q) { return p.dist < q.dist; });
+  for (int i = 0; i < static_cast<int>(pieces.size()) && i < room; ++i) {
     solver::MovingCircle c;
-    c.c0 = Eigen::Vector2d(o.bound.c.x, o.bound.c.y);
-    c.vel = Eigen::Vector2d(o.velocity.x, o.velocity.y);
-    c.r = o.bound.r + inflate;
+    c.c0 = Eigen::Vector2d(pieces[i].c.c.x, pieces[i].c.c.y);
+    c.vel = Eigen::Vector2d(pieces[i].vel.x, pieces[i].vel.y);
+    c.r = pieces[i].c.r + inflate;
     b.add_obstacle(c);
   }
 }

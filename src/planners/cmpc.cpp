@@ -70,8 +70,20 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
       {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
-      {"risk_v_floor", K::kNumber, 1.0, "m/s", 0.01, 20.0, {}, "speed used in eq. (risk_radius) below it (at rest it would divide by ~0)"},
-      {"risk_r_max", K::kNumber, 3.0, "m", 0.1, 100.0, {}, "cap on a risk radius"},
+      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reachable", "paper"},
+       "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); paper: eq. (risk_radius) at every step"},
+      {"risk_v_floor", K::kNumber, -1.0, "m/s", -1.0, 20.0, {},
+       "speed used in eq. (risk_radius) below it (at rest it would divide by ~0); -1: risk_v_floor_ratio·v_ref"},
+      {"risk_v_floor_ratio", K::kNumber, 0.55, "", 0.01, 10.0, {}, "speed floor as a fraction of v_ref (0.55·1.8 ≈ 1 m/s)"},
+      {"risk_r_max", K::kNumber, -1.0, "m", -1.0, 100.0, {}, "cap on a risk radius; -1: risk_r_max_time·v_ref"},
+      {"risk_r_max_time", K::kNumber, 1.65, "s", 0.01, 100.0, {}, "cap on a risk radius as v_ref·this time (1.65·1.8 ≈ 3 m)"},
+      // Recovery after failed solves (ours; the paper gives no failure handling).
+      {"recovery_iterations", K::kInteger, 60.0, "", 0, 100000, {},
+       "ADMM iteration limit of the solves that follow a failed one (0: max_iterations)"},
+      {"recovery_relax_after", K::kInteger, 5.0, "steps", 0, 100000, {},
+       "consecutive failed solves after which the risk regions are relaxed one level (0: never)"},
+      {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
+       "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
       // Safety distances and scope.
       {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
@@ -115,13 +127,20 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
   risk_params_.regions = p.integer("occluded_regions");
   risk_params_.circles_per_line = p.integer("risk_circles_per_line");
   risk_params_.d_risk = p.number("risk_spacing");
-  risk_params_.v_floor = p.number("risk_v_floor");
-  risk_params_.r_max = p.number("risk_r_max");
+  risk_params_.reachable = p.choice("risk_model") == "reachable";
+  risk_v_floor_ = p.number("risk_v_floor");
+  risk_v_floor_ratio_ = p.number("risk_v_floor_ratio");
+  risk_r_max_ = p.number("risk_r_max");
+  risk_r_max_time_ = p.number("risk_r_max_time");
+  recovery_iterations_ = p.integer("recovery_iterations");
+  relax_after_ = p.integer("recovery_relax_after");
+  relax_levels_ = p.integer("recovery_relax_levels");
   risk_params_.sigma = p.number("risk_sigma");
   risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, safety_margin_ + 0.05);
 
   solver::SolverOptions& o = solver_.options();
-  o.max_iterations = p.integer("max_iterations");
+  max_iterations_ = p.integer("max_iterations");
+  o.max_iterations = max_iterations_;
   o.eps_dual = p.number("tol_alm_dual");
   o.xi_pri = p.number("tol_admm_primal");
   o.xi_dual = p.number("tol_admm_dual");
@@ -149,12 +168,69 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
 void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   solver_.reset();
   fallback_.reset();
+  failures_ = 0;
+  successes_ = 0;
+  held_ = 0;
+  relax_level_ = 0;
+}
+
+double CmpcPlanner::relax_vobs_scale() const {
+  if (relax_levels_ <= 0 || relax_level_ <= 0) return 1.0;
+  return std::max(0.0, 1.0 - static_cast<double>(relax_level_) / relax_levels_);
+}
+
+void CmpcPlanner::note_outcome(bool ok, bool held) {
+  const auto climb = [this] {
+    if (relax_level_ < relax_levels_) ++relax_level_;
+    successes_ = 0;
+  };
+  if (!ok) {
+    held_ = 0;
+    successes_ = 0;
+    ++failures_;
+    if (relax_after_ > 0 && failures_ % relax_after_ == 0) climb();
+    return;
+  }
+  failures_ = 0;
+  // A usable plan that keeps the robot standing is a failure to make progress too: risk regions
+  // that close the way converge to "stand still", not to an infeasible solve. After
+  // 4·recovery_relax_after such steps in a row the ladder is climbed one level.
+  held_ = held ? held_ + 1 : 0;
+  if (relax_after_ > 0 && held_ >= 4 * relax_after_) {
+    held_ = 0;
+    climb();
+    return;
+  }
+  // Back to the stricter level after 8·recovery_relax_after good steps that move the robot.
+  if (relax_level_ > 0 && !held && ++successes_ >= 8 * std::max(relax_after_, 1)) {
+    --relax_level_;
+    successes_ = 0;
+  }
+}
+
+void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
+  // The braking plan being executed, continued at the deceleration limit: the next solve starts
+  // from it instead of a failed iterate (or a cold start at the measured speed).
+  const RobotSpec& r = *obs.robot;
+  const double kappa = out.v_cmd > 1e-6 ? out.omega_cmd / out.v_cmd : 0.0;
+  for (int k = 0; k < horizon_; ++k) {
+    const double v = std::max(0.0, out.v_cmd - r.max_decel * dt_ * k);
+    seed_[k] = solver::Input(v, kappa * v);
+  }
+  solver_.seed_rollout(seed_.data(), horizon_);
 }
 
 void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
   const double inflate = robot.bounding_radius() + safety_margin_;
   branch::set_measured_state(obs, v_ref_param_, problem_);
+  // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
+  const double v_ref = problem_.v_ref;
+  risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
+  risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
+  // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.
+  const double vobs_scale = relax_vobs_scale();
+  if (relax_level_ > 0) problem_.v_ref *= 0.5;
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
@@ -171,13 +247,13 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
     b.consensus_weight = 1.0;  // eq. (consensus update): the plain mean over N_z branches
     // Risk circles of this branch's v_obs,max (eqs. centers, risk_radius).
     branch_risk_[z].clear();
-    if (branch_vobs_[z] > 0.0 && !regions_.empty())
-      compute_risk_regions(obs, regions_, branch_vobs_[z], risk_params_, branch_risk_[z]);
-    const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 2);
+    const double vobs = branch_vobs_[z] * vobs_scale;
+    if (vobs > 0.0 && !regions_.empty()) compute_risk_regions(obs, regions_, vobs, risk_params_, branch_risk_[z]);
+    const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
-    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, b);
+    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, obstacle_range_, b);
     for (const RiskCircle& rc : branch_risk_[z])
-      b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate);
+      b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate, rc.r_start + inflate, rc.growth);
   }
 }
 
@@ -214,6 +290,9 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
 
   build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
+  // Bounded effort while recovering from a failed solve (the next solve starts from the braking plan).
+  o.max_iterations = failures_ > 0 && recovery_iterations_ > 0 ? std::min(max_iterations_, recovery_iterations_)
+                                                               : max_iterations_;
   o.warm_start_shift = warm_start_shift_ >= 0
                            ? warm_start_shift_
                            : static_cast<int>(std::lround(obs.control_period / dt_));
@@ -227,13 +306,17 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   if (rep == nullptr) {
     solver_.reset();
     fallback_.apply(obs, out);
+    note_outcome(false);
     return;
   }
   fill_plan(obs, *rep, out);
   const bool usable = rep->finite && (rep->converged || rep->max_violation <= o.feasibility_tol);
   if (!usable) {
-    solver_.reset();  // never warm-start from a failed iterate (an infeasible step can leave it far off)
+    // Never warm-start from a failed iterate (an infeasible step can leave it far off): the next
+    // solve starts from the braking plan applied now.
     fallback_.apply(obs, out);
+    seed_braking(obs, out);
+    note_outcome(false);
     return;
   }
 
@@ -246,6 +329,9 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   out.v_cmd = u0(0);
   out.omega_cmd = u0(1);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
+  // Held: crawling below a fifth of the reference speed, and commanded to.
+  const double held_speed = 0.2 * (v_ref_param_ < 0.0 ? obs.v_ref : v_ref_param_);
+  note_outcome(true, obs.v < held_speed && out.v_cmd < held_speed);
 
   // Remember this plan's inputs for a later fallback.
   fallback_.remember(solver_, std::max(pick, 0), horizon_, obs.t, dt_);

@@ -323,7 +323,7 @@ void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceRes
     spec = solver::BranchSpec{};
     spec.guidance = Eigen::Vector2d(target.x, target.y);
     spec.consensus_weight = branch_p_[b];  // z = Σ_b P(b)·x_b on the trunk
-    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, spec);
+    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, obstacle_range_, spec);
     // Present hypotheses: static keep-out circles at every state, trunk included.
     for (int i = 0; i < n_hyp; ++i) {
       if (!((branch_mask_[b] >> i) & 1u)) continue;

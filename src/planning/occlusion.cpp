@@ -58,18 +58,69 @@ OccludedRegion make_occluded_region(const Pose& robot, const Circle& occluder, i
   return reg;
 }
 
+void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out) {
+  out.clear();
+  const Vec2 h = box.half();
+  const double long_half = std::max(h.x, h.y), short_half = std::min(h.x, h.y);
+  const int n = short_half > 0.0 ? static_cast<int>(std::ceil(long_half / short_half - 1e-9)) : 1;
+  if (n <= 1) {
+    out.push_back({box.c, bound_r});
+    return;
+  }
+  // n pieces of length 2·long_half/n along the long axis, each inside the circle through its corners.
+  const double axis_angle = h.x >= h.y ? box.yaw : box.yaw + 0.5 * kPi;
+  const Vec2 axis{std::cos(axis_angle), std::sin(axis_angle)};
+  const double piece_half = long_half / n;
+  const double r = std::hypot(piece_half, short_half);
+  for (int i = 0; i < n; ++i) out.push_back({box.c + axis * (-long_half + (2 * i + 1) * piece_half), r});
+}
+
+namespace {
+
+// Keeps line j of `reg` only when every corner of `box` lies on the cone side of it (within 1 mm).
+void mark_shadow_edges(const OrientedBox& box, OccludedRegion& reg) {
+  const Vec2 h = box.half();
+  const Vec2 ax{std::cos(box.yaw), std::sin(box.yaw)}, ay{-ax.y, ax.x};
+  for (int j = 0; j < 2; ++j) {
+    // Normal of line j pointing into the cone: line 0 is at β + α (cone on its right), line 1 at β − α.
+    const Vec2 d = reg.direction[j];
+    const Vec2 inward = j == 0 ? Vec2{d.y, -d.x} : Vec2{-d.y, d.x};
+    bool edge = true;
+    for (int sx = -1; sx <= 1 && edge; sx += 2)
+      for (int sy = -1; sy <= 1 && edge; sy += 2) {
+        const Vec2 corner = box.c + ax * (sx * h.x) + ay * (sy * h.y);
+        edge = dot(corner - reg.apex, inward) >= -1e-3;
+      }
+    reg.line_used[j] = edge;
+  }
+}
+
+}  // namespace
+
 void select_occluded_regions(const Observation& obs, int max_regions, std::vector<OccludedRegion>& out) {
   out.clear();
   if (max_regions <= 0) return;
   const double half_fov = 0.5 * obs.sensor.fov;
+  std::vector<Circle> cover;
   for (int k = 0; k < static_cast<int>(obs.obstacles.size()); ++k) {
     const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
-    OccludedRegion reg = make_occluded_region(obs.pose, o.bound, k, o.id);
-    const TangentLines& t = reg.lines;
-    if (t.robot_inside) continue;                                        // rule (a)
-    if (t.length >= obs.sensor.range) continue;                          // rule (b)
-    if (std::abs(t.bearing) > t.half_angle + half_fov) continue;         // rule (c)
-    out.push_back(reg);
+    box_cover(o.box, o.bound.r, cover);
+    // A square: its bounding circle (the paper). An elongated box: the two end pieces, each with
+    // the lines that are edges of the whole box's shadow.
+    const int n = static_cast<int>(cover.size());
+    for (int piece : {0, n - 1}) {
+      OccludedRegion reg = make_occluded_region(obs.pose, n == 1 ? o.bound : cover[piece], k, o.id);
+      const TangentLines& t = reg.lines;
+      if (t.robot_inside) continue;                                        // rule (a)
+      if (t.length >= obs.sensor.range) continue;                          // rule (b)
+      if (std::abs(t.bearing) > t.half_angle + half_fov) continue;         // rule (c)
+      if (n > 1) {
+        mark_shadow_edges(o.box, reg);
+        if (!reg.line_used[0] && !reg.line_used[1]) continue;
+      }
+      out.push_back(reg);
+      if (n == 1) break;
+    }
   }
   // Nearest first by centre distance; ties by id, then index (deterministic).
   std::sort(out.begin(), out.end(), [](const OccludedRegion& a, const OccludedRegion& b) {

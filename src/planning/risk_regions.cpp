@@ -26,6 +26,7 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
     const double r_obs = reg.occluder.r;
     const double d_risk = params.d_risk > 0.0 ? params.d_risk : r_obs;
     for (int j = 0; j < 2; ++j) {
+      if (!reg.line_used[j]) continue;  // runs along an elongated occluder (occlusion.hpp)
       for (int i = 0; i < params.circles_per_line; ++i) {
         RiskCircle rc;
         rc.region = k;
@@ -52,6 +53,13 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
         }
         if (r < params.min_radius) continue;  // nothing meaningful left: drop
         rc.circle.r = r;
+        if (params.reachable && v_obs_max > 0.0) {
+          rc.r_start = std::min(r_obs, r);
+          rc.growth = v_obs_max;
+        } else {
+          rc.r_start = r;
+          rc.growth = 0.0;
+        }
         out.push_back(rc);
       }
     }

@@ -29,10 +29,12 @@ void set_measured_state(const Observation& obs, double v_ref_param, solver::Prob
 // of the robot's centre, nearest first (ties keep the observation's order). `order` is cleared.
 void obstacles_in_range(const Observation& obs, double range, std::vector<int>& order);
 
-// Appends the first `room` obstacles of `order` to `b` as keep-out circles moving at their
-// observed velocity (constant-velocity prediction, eq. Gobs); radius = bounding radius + `inflate`.
+// Appends the cover circles (box_cover, occlusion.hpp) of the obstacles of `order` to `b` as keep-out circles
+// moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), radius
+// + `inflate`; of an elongated box only the circles within `range` of the robot; nearest surface
+// first, at most `room` circles.
 void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
-                           solver::BranchSpec& b);
+                           double range, solver::BranchSpec& b);
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
 // probability are left to the caller).

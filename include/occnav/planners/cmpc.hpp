@@ -22,6 +22,7 @@
 //      at the car's deceleration limit along the last good plan's yaw rate, status kFallback.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -60,6 +61,12 @@ class CmpcPlanner final : public Planner {
  private:
   void build_problem(const Observation& obs, const GuidanceResult& guide);
   int pick_executed_branch() const;
+  // Recovery bookkeeping after a solve: ok = the plan was usable, held = it keeps the robot at rest.
+  void note_outcome(bool ok, bool held = false);
+  // Factor on v_obs,max at the current relaxation level (1 at level 0).
+  double relax_vobs_scale() const;
+  // Seeds the solver with the braking plan written into `out` by the fallback.
+  void seed_braking(const Observation& obs, const Plan& out);
   void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
 
   std::string name_;
@@ -74,6 +81,14 @@ class CmpcPlanner final : public Planner {
   int warm_start_shift_ = -1;
   std::string executed_rule_;
   RiskRegionParams risk_params_;
+  double risk_v_floor_ = -1.0, risk_v_floor_ratio_ = 0.55;  // see cmpc_family_params
+  double risk_r_max_ = -1.0, risk_r_max_time_ = 1.65;
+  int max_iterations_ = 300;
+  int recovery_iterations_ = 60;
+  int relax_after_ = 5, relax_levels_ = 3;
+  // Recovery state: consecutive failed / good solves, relaxation level (0: the configured risk).
+  int failures_ = 0, successes_ = 0, held_ = 0, relax_level_ = 0;
+  std::array<solver::Input, solver::kMaxHorizon> seed_{};
 
   solver::ConsensusSolver solver_;
   GuidancePlanner guidance_;

@@ -76,10 +76,23 @@ struct OccludedRegion {
   TangentLines lines;          // body frame
   Vec2 direction[2];           // world unit vectors along tangent lines 1 and 2 (R·[cos; sin])
   Vec2 tangent_point[2];       // world tangent points, apex + length·direction[j]
+  // Line j bounds the shadow of the whole obstacle. Always both for a box that is its bounding
+  // circle's only cover circle (a square); for an elongated box each end piece of its cover
+  // (box_cover) gives a region whose line is kept only when the whole box lies on the cone side
+  // of it: that line is a true edge of the box's shadow, the other runs along the box.
+  bool line_used[2] = {true, true};
 
   // World angle of tangent line j (θ + lines.angle[j]), wrapped to (−π, π], rad.
   double world_angle(int j) const { return wrap_angle(robot_heading + lines.angle[j]); }
 };
+
+// Circles whose union contains `box`: one circle of radius `bound_r` (the bounding circle) when
+// the box is at most as long as it is wide (a square, as the paper's blocks); otherwise
+// n = ⌈long half-extent / short half-extent⌉ equal pieces along the long axis, each covered by
+// the circle through its corners (radius hypot(long/n, short) ≤ √2·short half-extent), so a
+// 30 m × 0.5 m wall becomes 60 circles of 0.35 m instead of one of 15 m. Ordered along the long
+// axis; `out` is cleared.
+void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out);
 
 // Builds the region for one circle seen from `robot` (whatever the selection rule says).
 // Precondition for a meaningful cone: !tangent_lines(...).robot_inside; otherwise the region is

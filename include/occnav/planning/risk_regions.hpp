@@ -8,7 +8,7 @@
 //   radius  r = ‖c − p‖ / (max(v, v_floor) + σ) · v_obs,max + r_obs              eq. (risk_radius)
 //
 // with φ_j the body-frame tangent angle (the paper's (1, m_j)/√(1 + m_j²), see occlusion.hpp) and
-// R the rotation by the robot heading. Three departures from the printed equations, on purpose:
+// R the rotation by the robot heading. Four departures from the printed equations, on purpose:
 //
 //   * Speed floor. Eq. (risk_radius) divides by the robot speed v; at rest the radius is
 //     ‖c − p‖/σ·v_obs,max ≈ 10⁴·‖c − p‖ m. We use max(v, v_floor) in place of v (default
@@ -16,6 +16,8 @@
 //     able to cover ‖c − p‖·v_obs,max/v_floor, conservative but finite.
 //   * Cap. After the floor the radius is capped at r_max (default 4 m), so one far tangent point
 //     cannot cover the whole scene.
+//   * Reachable sets (RiskRegionParams::reachable, on by default): the radius grows along the
+//     horizon, r(t_k) = min(r, r_obs + v_obs,max·t_k), instead of being r at every step.
 //   * Containment rule. A circle that already contains the robot makes its branch infeasible at
 //     k = 0, where the state is fixed. The caller's constraint is ‖s(k) − c‖ ≥ r + r_robot +
 //     margin; so each radius is shrunk to r ≤ ‖c − p‖ − (r_robot + containment_clearance), with
@@ -53,6 +55,12 @@ struct RiskRegionParams {
   double r_max = 4.0;                  // cap on the radius, m
   double containment_clearance = 0.2;  // kept clear beyond the robot's bounding radius, m (≥ caller's margin)
   double min_radius = 0.1;             // circles shrunk below this are dropped, m
+  // Time-indexed reachable sets (ours; false = the paper's circle at every step). With true, the
+  // circle of step k has radius min(r, r_obs + v_obs,max·t_k): where a hidden obstacle leaving
+  // the shadow at the tangent point at t = 0 can be at t_k = k·Δt, never larger than the paper's
+  // arrival-time circle r of eq. (risk_radius). Near the robot the first steps are free, so a robot
+  // standing beside an occluder can still move (measured: see README, risk-region deviations).
+  bool reachable = true;
 };
 
 // One risk circle.
@@ -63,6 +71,8 @@ struct RiskCircle {
   int line = 0;             // 0 = tangent line 1 (slope m1, angle β + α), 1 = line 2 (m2, β − α)
   int index = 0;            // i in eq. (centers), 0 … N_risk − 1
   double paper_radius = 0;  // eq. (risk_radius) with the speed floor, before cap and containment, m
+  double r_start = 0;       // radius at t = 0 (reachable sets: min(r_obs, circle.r)), m
+  double growth = 0;        // radius growth, m/s (reachable sets: v_obs,max; 0: fixed radius)
   bool capped = false;      // the cap r_max was applied
   bool shrunk = false;      // the containment rule reduced the radius
 };

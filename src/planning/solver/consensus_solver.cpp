@@ -9,6 +9,10 @@
 
 namespace occnav::solver {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
 // ---- schedule ----
 
 double ConsensusSchedule::rho_at(int iteration) const {
@@ -172,6 +176,8 @@ struct ConsensusSolver::Workspace {
   bool has_warm = false;
   int warm_horizon = 0, warm_branches = 0;
   std::array<int, kMaxBranches> warm_circles{};
+  std::array<Input, kMaxHorizon> seed{};  // seed_rollout() inputs
+  int seed_n = 0;
   int calls = 0;
 };
 
@@ -182,6 +188,10 @@ ConsensusSolver::ConsensusSolver(ConsensusSolver&&) noexcept = default;
 ConsensusSolver& ConsensusSolver::operator=(ConsensusSolver&&) noexcept = default;
 
 void ConsensusSolver::reset() { ws_->has_warm = false; }
+void ConsensusSolver::seed_rollout(const Input* u, int n) {
+  ws_->seed_n = std::clamp(n, 0, kMaxHorizon);
+  for (int k = 0; k < ws_->seed_n; ++k) ws_->seed[k] = u[k];
+}
 const SolveReport& ConsensusSolver::report() const { return ws_->report; }
 const ProblemSpec& ConsensusSolver::problem() const { return ws_->problem; }
 const StageVec* ConsensusSolver::stages(int branch) const { return ws_->branch[branch].x.data(); }
@@ -219,15 +229,28 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
   for (int z = 0; z < nb; ++z) weight_sum += p.branches[z].consensus_weight;
 
   // ---- initial point: shifted warm start or cold roll-out ----
-  const bool warm = o.warm_start && w.has_warm && w.warm_horizon == n && w.warm_branches == nb;
+  const bool seeded = w.seed_n > 0;
+  const bool warm = !seeded && o.warm_start && w.has_warm && w.warm_horizon == n && w.warm_branches == nb;
   rep.warm_started = warm;
+  rep.seeded = seeded;
   const int shift = std::clamp(o.warm_start_shift, 0, n - 1);
   for (int z = 0; z < nb; ++z) {
     BranchWork& b = w.branch[z];
     b.report = BranchReport{};
     b.lm = o.inner.lm_init;
     b.checked_violation = std::numeric_limits<double>::infinity();
-    if (warm) {
+    if (seeded) {
+      // Roll-out of the seed inputs, clamped to the limits; all duals 0.
+      b.duals.set_zero();
+      State s = p.s0;
+      for (int k = 0; k < n; ++k) {
+        Input u = w.seed[std::min(k, w.seed_n - 1)];
+        u(0) = std::clamp(u(0), p.limits.v_min, p.limits.v_max);
+        u(1) = std::clamp(u(1), -p.limits.kappa_max * u(0), p.limits.kappa_max * u(0));
+        s = unicycle_step(s, u, p.dt);
+        b.x[k] << u, s;
+      }
+    } else if (warm) {
       // Shift the previous solution (primal and duals) by `shift` stages; the new last stages repeat
       // the last input, rolled out through eq. (ctrl system detail).
       if (shift > 0) {
@@ -248,6 +271,12 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
           b.duals.cons[k].setZero();
         }
       }
+      // Heading unwrapping: the measured θ may have jumped by a multiple of 2π (the car wraps its
+      // heading to (−π, π]); shift the warm start's headings by the same multiple so that s(1)
+      // stays next to s(0), otherwise H_kin sees a 2π turn in one step.
+      const double turns = std::round((b.x[0](kItheta) - p.s0(2)) / (2.0 * kPi));
+      if (turns != 0.0)
+        for (int k = 0; k < n; ++k) b.x[k](kItheta) -= turns * 2.0 * kPi;
       if (w.warm_circles[z] != p.branches[z].n_circles())
         for (auto& row : b.duals.circle) row.fill(0.0);
       for (int k = nc; k < n; ++k) b.duals.cons[k].setZero();
@@ -397,7 +426,8 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
   rep.converged = rep.status == SolveStatus::kConverged;
   for (int z = 0; z < nb; ++z) rep.branches[z] = w.branch[z].report;
 
-  // Warm start bookkeeping: keep only finite solutions.
+  // Warm start bookkeeping: keep only finite solutions; a seed is used once.
+  w.seed_n = 0;
   w.has_warm = rep.finite;
   w.warm_horizon = n;
   w.warm_branches = nb;

@@ -145,14 +145,15 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       }
     }
 
-    // Circles at s(k+1), eqs. (Gobs), (Grisk): g = r² − ‖p − c(k+1)‖²
+    // Circles at s(k+1), eqs. (Gobs), (Grisk): g = r(k+1)² − ‖p − c(k+1)‖²
     {
       const Eigen::Vector2d pk = xk.segment<2>(kIpx);
       for (int j = 0; j < br.n_circles(); ++j) {
         const MovingCircle& ci = br.circles[j];
         const double lam = du.circle[k][j];
         const Eigen::Vector2d dp = pk - ci.centre_at(k + 1, dt);
-        const double g = ci.r * ci.r - dp.squaredNorm();
+        const double rk = ci.radius_at(k + 1, dt);
+        const double g = rk * rk - dp.squaredNorm();
         if (g <= 0.0 && lam == 0.0) continue;  // inactive and no multiplier: contributes nothing
         const double rho = du.penalty_scale * (j < br.n_obstacles ? p.penalties.rho_obs : p.penalties.rho_risk);
         const bool active = g > 0.0 || (rule == PenaltyRule::kActiveOrDual && lam > 0.0);
@@ -246,7 +247,7 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
-      f.circle = std::max(f.circle, ci.r - (pk - ci.centre_at(k + 1, p.dt)).norm());
+      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt) - (pk - ci.centre_at(k + 1, p.dt)).norm());
     }
     for (int i = 0; i < n_in; ++i) {
       const LinearRow r = input_row(p, i);
@@ -275,7 +276,8 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
-      const double g = ci.r * ci.r - (pk - ci.centre_at(k + 1, p.dt)).squaredNorm();
+      const double rk = ci.radius_at(k + 1, p.dt);
+      const double g = rk * rk - (pk - ci.centre_at(k + 1, p.dt)).squaredNorm();
       const double r = j < br.n_obstacles ? rho.rho_obs : rho.rho_risk;
       du.circle[k][j] = std::max(0.0, du.circle[k][j] + 2.0 * r * g);
     }

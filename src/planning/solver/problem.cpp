@@ -29,6 +29,13 @@ void BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius) {
   circles[n_obstacles + n_risk++] = c;
 }
 
+void BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth) {
+  add_risk(centre, radius);
+  MovingCircle& c = circles[n_obstacles + n_risk - 1];
+  c.r_start = r_start;
+  c.growth = growth;
+}
+
 void ProblemSpec::validate() const {
   if (!(horizon >= 1 && horizon <= kMaxHorizon)) fail("horizon = " + std::to_string(horizon) + " outside [1, " + std::to_string(kMaxHorizon) + "]");
   if (!(std::isfinite(dt) && dt > 0.0)) fail("dt = " + std::to_string(dt) + " must be > 0 s");
@@ -48,8 +55,9 @@ void ProblemSpec::validate() const {
     if (!(b.n_obstacles >= 0 && b.n_risk >= 0 && b.n_circles() <= kMaxCirclesPerStep)) fail(name() + "circle counts out of range");
     for (int j = 0; j < b.n_circles(); ++j)
       if (!(finite2(b.circles[j].c0) && finite2(b.circles[j].vel) && std::isfinite(b.circles[j].r) &&
-            b.circles[j].r >= 0.0))
-        fail(name() + "circle " + std::to_string(j) + " not finite or negative radius");
+            b.circles[j].r >= 0.0 && std::isfinite(b.circles[j].r_start) && b.circles[j].r_start >= 0.0 &&
+            std::isfinite(b.circles[j].growth) && b.circles[j].growth >= 0.0))
+        fail(name() + "circle " + std::to_string(j) + " not finite or negative radius or growth");
     if (!(finite2(b.guidance))) fail(name() + "guidance point not finite");
     if (!(std::isfinite(b.consensus_weight) && b.consensus_weight >= 0.0)) fail(name() + "consensus_weight must be ≥ 0");
     weight_sum += b.consensus_weight;

@@ -21,9 +21,13 @@ void write_problems(std::ostream& f, const std::vector<RecordedProblem>& probs) 
       const BranchSpec& b = p.branches[z];
       f << "branch " << b.guidance.transpose() << ' ' << b.consensus_weight << ' ' << b.n_obstacles << ' ' << b.n_risk
         << '\n';
-      for (int j = 0; j < b.n_circles(); ++j)
-        f << "circle " << b.circles[j].c0.transpose() << ' ' << b.circles[j].vel.transpose() << ' ' << b.circles[j].r
-          << '\n';
+      for (int j = 0; j < b.n_circles(); ++j) {
+        const MovingCircle& c = b.circles[j];
+        // A growing circle is written as "gcircle ... r r_start growth"; a fixed one as "circle ... r".
+        f << (c.growth > 0.0 ? "gcircle " : "circle ") << c.c0.transpose() << ' ' << c.vel.transpose() << ' ' << c.r;
+        if (c.growth > 0.0) f << ' ' << c.r_start << ' ' << c.growth;
+        f << '\n';
+      }
     }
   }
   f.precision(old_precision);
@@ -56,11 +60,13 @@ std::vector<RecordedProblem> read_problems(std::istream& f, const std::string& n
       if (!f || n_obs < 0 || n_risk < 0 || n_obs + n_risk > kMaxCirclesPerStep)
         throw std::runtime_error(name + ": bad branch record");
       for (int j = 0; j < n_obs + n_risk; ++j) {
-        expect("circle");
+        if (!(f >> word) || (word != "circle" && word != "gcircle"))
+          throw std::runtime_error(name + ": expected 'circle' or 'gcircle', got '" + word + "'");
         MovingCircle c;
         f >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
+        if (word == "gcircle") f >> c.r_start >> c.growth;
         if (j < n_obs) b.add_obstacle(c);
-        else b.add_risk(c.c0, c.r);
+        else b.add_risk(c.c0, c.r, c.r_start, c.growth);
       }
     }
     if (!f) throw std::runtime_error(name + ": truncated");

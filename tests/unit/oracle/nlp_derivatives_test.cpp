@@ -211,9 +211,11 @@ TEST(CmpcNlp, ColdStartIsAFeasibleRollOut) {
   const std::vector<double> x = nlp.cold_start();
   std::vector<double> g(nlp.n_constraints());
   nlp.constraints(x.data(), g.data());
-  for (int r = 0; r < nlp.n_constraints(); ++r)
-    if (nlp.row(r).kind == CmpcNlp::RowKind::kKinematics || nlp.row(r).kind == CmpcNlp::RowKind::kConsensus)
+  for (int r = 0; r < nlp.n_constraints(); ++r) {
+    if (nlp.row(r).kind == CmpcNlp::RowKind::kKinematics || nlp.row(r).kind == CmpcNlp::RowKind::kConsensus) {
       EXPECT_NEAR(g[r], 0.0, 1e-12);
+    }
+  }
   EXPECT_EQ(x[nlp.index(0, 0, solver::kIv)], p.limits.v_max);
   EXPECT_NEAR(x[nlp.index(0, 0, solver::kIw)], p.limits.kappa_max * p.limits.v_max, 1e-12);
 }

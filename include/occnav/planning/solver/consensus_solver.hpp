@@ -175,6 +175,7 @@ struct SolveReport {
   double max_violation = 0.0;   // max over branches
   double solve_time_s = 0.0;    // wall time of solve(), s
   bool warm_started = false;
+  bool seeded = false;          // started from seed_rollout()
   int call_index = 0;           // 0-based index of this solve() call
   int n_branches = 0;
   std::array<BranchReport, kMaxBranches> branches{};
@@ -201,6 +202,12 @@ class ConsensusSolver {
 
   // Forgets the warm start (next solve starts cold: inputs u_prev clamped to limits, rolled out).
   void reset();
+
+  // The next solve (only) starts from the roll-out of inputs u[0 … n−1] (the last one repeated to
+  // the horizon; speeds clamped to the limits, |ω| to κ_max·v) from that problem's measured state,
+  // with all multipliers 0, in every branch: the recovery start after a failed solve (the braking
+  // plan being executed) instead of a warm start from a failed iterate. n ≤ 0 clears the seed.
+  void seed_rollout(const Input* u, int n);
 
   SolverOptions& options() { return options_; }
   const SolverOptions& options() const { return options_; }

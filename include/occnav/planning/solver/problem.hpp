@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -24,7 +25,7 @@ namespace occnav::solver {
 // ---- capacities (the workspace is allocated once for these) ----
 inline constexpr int kMaxBranches = 8;         // branches of one problem
 inline constexpr int kMaxHorizon = 64;         // steps N
-inline constexpr int kMaxCirclesPerStep = 32;  // obstacle + risk circles of one branch
+inline constexpr int kMaxCirclesPerStep = 64;  // obstacle + risk circles of one branch
 
 // ---- dimensions ----
 inline constexpr int kNu = 2;  // input u = (v, ω)
@@ -53,8 +54,16 @@ struct MovingCircle {
   Eigen::Vector2d c0 = Eigen::Vector2d::Zero();   // centre at step 0, m
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // centre velocity, m/s
   double r = 0.0;  // keep-out radius, m: already includes the robot's bounding radius and margin
+  // Growing radius (time-indexed risk regions, risk_regions.hpp): with growth > 0 the radius at
+  // step j is min(r, r_start + growth·j·Δt), so r is the final (largest) radius. growth = 0: r at
+  // every step.
+  double r_start = 0.0;  // radius at step 0, m (used only when growth > 0)
+  double growth = 0.0;   // radius growth rate, m/s (≥ 0)
 
   Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
+  double radius_at(int step, double dt) const {
+    return growth > 0.0 ? std::min(r, r_start + growth * (step * dt)) : r;
+  }
 };
 
 // One branch z: its constraint set and its consensus weight.
@@ -77,6 +86,9 @@ struct BranchSpec {
   void add_obstacle(const MovingCircle& c);
   // Appends a static risk circle (eq. (Grisk)). Throws std::invalid_argument when full.
   void add_risk(const Eigen::Vector2d& centre, double radius);
+  // Appends a static risk circle whose radius grows from r_start at `growth` m/s up to `radius`
+  // (MovingCircle::radius_at). Throws std::invalid_argument when full.
+  void add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth);
 };
 
 // Weights of eq. (cost). Exact form used (k = 0 … N−1, u(−1) = ProblemSpec::u_prev):

@@ -7,6 +7,7 @@
 //           rho_kin rho_obs rho_risk rho_input v_min v_max kappa_max a_max n_branches
 //   branch gx gy consensus_weight n_obstacles n_risk        (n_branches times)
 //   circle cx cy vx vy r                                    (n_obstacles + n_risk times)
+//   gcircle cx cy vx vy r r_start growth                    (in place of circle: a growing risk circle)
 #pragma once
 
 #include <iosfwd>
