@@ -137,7 +137,8 @@ TEST(Metrics, NumericKeysInFixedOrder) {
       "collision", "collision_count", "first_collision_t", "lat_vel_range", "lat_vel_std", "peak_lat_acc",
       "solve_ms_mean", "solve_ms_p50", "solve_ms_p99", "solve_ms_max", "plan_ms_mean", "plan_ms_p50",
       "plan_ms_p99", "plan_ms_max", "success", "time_to_goal", "min_clearance", "path_length", "mean_speed",
-      "duration", "iterations_mean", "converged_fraction", "fallback_count", "steps"};
+      "duration", "iterations_mean", "converged_fraction", "fallback_count", "steps",
+      "collision_mover", "collision_static", "stalled", "stall_clearance"};
   EpisodeMetrics m;
   m.collision = true;
   m.steps = 12;
@@ -145,7 +146,8 @@ TEST(Metrics, NumericKeysInFixedOrder) {
   ASSERT_EQ(kv.size(), expected.size());
   for (std::size_t i = 0; i < kv.size(); ++i) EXPECT_EQ(kv[i].first, expected[i]);
   EXPECT_EQ(kv[0].second, 1.0);
-  EXPECT_EQ(kv.back().second, 12.0);
+  EXPECT_EQ(kv[23].second, 12.0);  // steps
+  EXPECT_EQ(kv.back().second, -1.0);  // stall_clearance when not stalled
 }
 
 }  // namespace
