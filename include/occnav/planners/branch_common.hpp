@@ -18,21 +18,32 @@ namespace occnav::branch {
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.
 // The terminal target of C_guide (eq. cost). The guidance point is the point of the guidance path
 // at arc length `reach` = v_ref·T_h, clamped to the goal. When the goal is nearer than that, the
-// target continues past the goal along the path's last direction by the remaining reach, so the
-// robot crosses the goal at cruise speed (C_vel keeps pulling toward v_ref, and a target on the
-// goal would make the plan loop around it); the episode ends when the goal is reached.
+// target continues past the goal along the path's last direction by the remaining reach (`reach`
+// is computed from the approach speed, approach_speed), so the robot crosses the goal; the episode
+// ends when the goal is reached.
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach);
 
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
+
+// The speed reference near the goal: min(v_ref, √(2·a·d), √(a/κ)) with a = max_decel / 2, d the
+// distance to the goal less half the goal tolerance (so the car can stop within the tolerance at
+// any v_ref) and κ = 2·sin(α)/‖goal − p‖ the curvature of the arc tangent to the heading that
+// meets the goal (so it can turn onto a goal that lies to the side instead of circling it), and at
+// most max(2·‖goal − p‖ / T_h + v_ref·cos²α, 0.3 m/s) (cos α ≥ 0) so the horizon's travel fits
+// the way to a goal off the heading; far from a goal
+// ahead, v_ref. set_measured_state applies it to p.v_ref (T_h = p.horizon · p.dt).
+double approach_speed(const Observation& obs, double v_ref, double horizon_time);
 
 // Indices into obs.obstacles of the visible obstacles whose bounding circle comes within `range`
 // of the robot's centre, nearest first (ties keep the observation's order). `order` is cleared.
 void obstacles_in_range(const Observation& obs, double range, std::vector<int>& order);
 
-// Appends the first `room` obstacles of `order` to `b` as keep-out circles moving at their
-// observed velocity (constant-velocity prediction, eq. Gobs); radius = bounding radius + `inflate`.
+// Appends the cover circles (box_cover, occlusion.hpp) of the obstacles of `order` to `b` as keep-out circles
+// moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), radius
+// + `inflate`; of an elongated box only the circles within `range` of the robot; nearest surface
+// first, at most `room` circles.
 void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
-                           solver::BranchSpec& b);
+                           double range, solver::BranchSpec& b);
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
 // probability are left to the caller).
