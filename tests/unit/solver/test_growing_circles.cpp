@@ -1,0 +1,136 @@
+// Growing (time-indexed) risk circles, the seeded restart after a failure and the heading
+// unwrapping of the warm start: hand-derived values on small problems.
+#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/planning/solver/problem_io.hpp"
+#include "solver_test_problems.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace occnav::solver {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(GrowingCircle, RadiusGrowsLinearlyUpToItsFinalRadius) {
+  MovingCircle c;
+  c.r = 2.0;
+  c.r_start = 0.5;
+  c.growth = 1.0;
+  // r(j) = min(2, 0.5 + 1·j·0.25)
+  EXPECT_DOUBLE_EQ(c.radius_at(0, 0.25), 0.5);
+  EXPECT_DOUBLE_EQ(c.radius_at(2, 0.25), 1.0);
+  EXPECT_DOUBLE_EQ(c.radius_at(6, 0.25), 2.0);
+  EXPECT_DOUBLE_EQ(c.radius_at(20, 0.25), 2.0);
+  c.growth = 0.0;  // fixed circle: r at every step, r_start unused
+  EXPECT_DOUBLE_EQ(c.radius_at(0, 0.25), 2.0);
+}
+
+TEST(GrowingCircle, FeasibilityUsesTheRadiusOfEachStep) {
+  // Straight run at 1 m/s from the origin: s(j) = (0.25·j, 0). A growing circle centred at
+  // (3, 0) with r(j) = 0.5 + 0.25·j (cap 10) penetrates by 0.5 + 0.25j − |3 − 0.25j|:
+  // 0.5j − 2.5 for j ≤ 12, 3.5 for j ≥ 12, so the largest penetration is 3.5.
+  ProblemSpec p = testing::straight_run();
+  p.branches[0].add_risk({3.0, 0.0}, 10.0, 0.5, 1.0);
+  StageVec x[kMaxHorizon];
+  for (int k = 0; k < p.horizon; ++k) x[k] << 1.0, 0.0, 0.25 * (k + 1), 0.0, 0.0;
+  EXPECT_NEAR(feasibility(p, 0, x).circle, 3.5, 1e-12);
+  // The same circle with a fixed radius 10 penetrates by 10 − 0 = 10 at j = 12 (on the centre).
+  ProblemSpec q = testing::straight_run();
+  q.branches[0].add_risk({3.0, 0.0}, 10.0);
+  EXPECT_NEAR(feasibility(q, 0, x).circle, 10.0, 1e-12);
+}
+
+TEST(GrowingCircle, SolverStopsBeforeTheGrowingCircle) {
+  // A circle ahead at (6, 0) whose radius grows from 0.5 at 1 m/s up to 3 m. The robot, driving
+  // along the x axis toward it, must be outside it at every step; with its final radius of 3 m
+  // reached at t = 2.5 s, p_x(k) ≤ 6 − min(3, 0.5 + t_k) for every k (to the feasibility tolerance).
+  ProblemSpec p = testing::straight_run(8.0);
+  p.penalties = {1000.0, 10.0, 10.0, 1.0};  // the cmpc planner's penalties
+  p.branches[0].add_risk({6.0, 0.0}, 3.0, 0.5, 1.0);
+  ConsensusSolver s;
+  const SolveReport& r = s.solve(p);
+  ASSERT_TRUE(r.usable(s.options().feasibility_tol)) << to_string(r.status) << " violation " << r.max_violation << " after " << r.iterations;
+  for (int k = 1; k <= p.horizon; ++k) {
+    const State st = s.state(0, k);
+    const double rk = std::min(3.0, 0.5 + 0.25 * k);
+    EXPECT_GE(std::hypot(st(0) - 6.0, st(1)), rk - s.options().feasibility_tol) << "k = " << k;
+  }
+}
+
+TEST(GrowingCircle, RecordedProblemsKeepTheGrowth) {
+  std::vector<RecordedProblem> probs(1);
+  probs[0].source = "test";
+  probs[0].problem = testing::straight_run();
+  probs[0].problem.branches[0].add_risk({3.0, 1.0}, 2.5, 0.75, 0.5);
+  probs[0].problem.branches[0].add_risk({4.0, -1.0}, 1.5);
+  std::stringstream ss;
+  write_problems(ss, probs);
+  const std::vector<RecordedProblem> back = read_problems(ss, "mem");
+  ASSERT_EQ(back.size(), 1u);
+  const BranchSpec& b = back[0].problem.branches[0];
+  ASSERT_EQ(b.n_risk, 2);
+  EXPECT_EQ(b.circles[0].r, 2.5);
+  EXPECT_EQ(b.circles[0].r_start, 0.75);
+  EXPECT_EQ(b.circles[0].growth, 0.5);
+  EXPECT_EQ(b.circles[1].growth, 0.0);
+}
+
+TEST(SeededStart, StartsFromTheRollOutOfTheSeedInputs) {
+  // One iteration only, so the iterate is the seed's roll-out after one ADMM iteration; the report
+  // says it was seeded and not warm-started, and the seed is used once.
+  ProblemSpec p = testing::straight_run();
+  ConsensusSolver s;
+  s.solve(p);
+  Input seed[3] = {Input(0.5, 0.0), Input(0.25, 0.0), Input(0.0, 0.0)};
+  s.seed_rollout(seed, 3);
+  s.options().max_iterations = 1;
+  const SolveReport& r1 = s.solve(p);
+  EXPECT_TRUE(r1.seeded);
+  EXPECT_FALSE(r1.warm_started);
+  const SolveReport& r2 = s.solve(p);
+  EXPECT_FALSE(r2.seeded);
+  EXPECT_TRUE(r2.warm_started);
+}
+
+TEST(SeededStart, SeedRollOutIsTheInitialIterate) {
+  // With zero iterations allowed the returned iterate is the seed's roll-out itself: v = 0.5,
+  // then 0.25, then 0 (the last repeated), ω clamped to κ_max·v; positions integrate v·Δt.
+  ProblemSpec p = testing::straight_run();
+  SolverOptions o;
+  o.max_iterations = 0;
+  ConsensusSolver s(o);
+  Input seed[3] = {Input(0.5, 5.0), Input(0.25, 0.0), Input(0.0, 0.0)};
+  s.seed_rollout(seed, 3);
+  s.solve(p);
+  EXPECT_DOUBLE_EQ(s.input(0, 0)(0), 0.5);
+  EXPECT_DOUBLE_EQ(s.input(0, 0)(1), p.limits.kappa_max * 0.5);
+  EXPECT_DOUBLE_EQ(s.input(0, 1)(0), 0.25);
+  EXPECT_DOUBLE_EQ(s.input(0, 5)(0), 0.0);
+  EXPECT_NEAR(s.state(0, 1)(0), 0.125, 1e-15);
+}
+
+TEST(WarmStart, HeadingWrapOfTheMeasuredStateIsUnwrapped) {
+  // Heading west, θ = π − 0.005. The next measured state is the first planned state with its
+  // heading written 2π lower (the car wraps θ to (−π, π]). The warm start must be shifted by −2π
+  // so that the second solve's iterate stays next to s(0): converged, no 2π turn in the plan.
+  ProblemSpec p = testing::straight_run();
+  p.s0 = {0.0, 0.0, kPi - 0.005};
+  p.u_prev = {1.0, 0.0};
+  p.branches[0].guidance = {-10.8, 0.0};
+  ConsensusSolver s;
+  ASSERT_TRUE(s.solve(p).converged);
+  const State end_first = s.state(0, p.horizon);
+  ProblemSpec q = p;
+  q.s0 = {s.state(0, 1)(0), s.state(0, 1)(1), s.state(0, 1)(2) - 2.0 * kPi};
+  const SolveReport& r = s.solve(q);
+  EXPECT_TRUE(r.warm_started);
+  EXPECT_TRUE(r.converged);
+  for (int k = 1; k <= q.horizon; ++k) EXPECT_LT(std::abs(s.state(0, k)(2) - q.s0(2)), 0.5) << "k = " << k;
+  EXPECT_NEAR(s.state(0, q.horizon)(0), end_first(0), 1.0);
+}
+
+}  // namespace
+}  // namespace occnav::solver
