@@ -11,12 +11,8 @@ constexpr double kApproachFloor = 0.3;  // m/s: the approach keeps moving until 
 
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach) {
   const std::vector<Vec2>& path = guidance.path();
-  const double remaining = reach - result.path_length;
-  if (path.size() < 2 || remaining <= 0.0) return result.point;
-  const Vec2 last = path.back() - path[path.size() - 2];
-  const double len = norm(last);
-  if (len <= 1e-9) return result.point;
-  return path.back() + last * (remaining / len);
+  if (path.size() < 2 || reach < result.path_length) return result.point;
+  return path.back();  // the goal is within reach: stop on it (approach_speed slows the approach)
 }
 
 double approach_speed(const Observation& obs, double v_ref, double horizon_time) {

@@ -17,10 +17,9 @@ namespace occnav::branch {
 // Measured state s(0), previous input u(−1), reference speed (`v_ref_param` < 0 takes the
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.
 // The terminal target of C_guide (eq. cost). The guidance point is the point of the guidance path
-// at arc length `reach` = v_ref·T_h, clamped to the goal. When the goal is nearer than that, the
-// target continues past the goal along the path's last direction by the remaining reach (`reach`
-// is computed from the approach speed, approach_speed), so the robot crosses the goal; the episode
-// ends when the goal is reached.
+// at arc length `reach` = v_ref·T_h, clamped to the goal. When the goal is within reach, the
+// target is the goal itself: the speed reference (approach_speed) then falls with the distance so
+// the plan slows down onto the goal instead of looping around it at speed.
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach);
 
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
