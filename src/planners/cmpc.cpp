@@ -86,9 +86,6 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
       // Safety distances and scope.
-      {"remember_obstacles", K::kBool, 1.0, "", 0, 1, {},
-       "remember static obstacles seen in the last memory_time seconds while out of view (false: the paper's visible-only input)"},
-      {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
       {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
       {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
       {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step"},
@@ -113,7 +110,6 @@ PlannerInfo mpc_worst_info() {
 }
 
 CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(params)), name_(std::move(name)) {
-  use_obstacle_memory({params_.boolean("remember_obstacles"), params_.number("memory_time"), 30.0});
   const ParamSet& p = params_;
   branch_vobs_ = p.list("branch_vobs");
   if (branch_vobs_.empty() || static_cast<int>(branch_vobs_.size()) > solver::kMaxBranches)

@@ -21,79 +21,6 @@ bool segment_meets(Vec2 a, Vec2 b, const Circle& c) {
   return squared_norm(c.c - (a + ab * t)) <= c.r * c.r;
 }
 
-// Distance from segment [a, b] to an oriented box (0 when they meet): in the box frame, 0 when an
-// end lies inside or the segment crosses the box (slab test); otherwise the minimum over the
-// segment's ends to the box and the box's corners to the segment (the closest pair of two disjoint
-// convex polygons includes a vertex of one of them).
-double segment_box_distance(Vec2 a, Vec2 b, const OrientedBox& box) {
-  const Vec2 pa = rotate(a - box.c, -box.yaw), pb = rotate(b - box.c, -box.yaw), h = box.half();
-  const Vec2 d = pb - pa;
-  double t0 = 0.0, t1 = 1.0;
-  bool crosses = true;
-  const double p[2] = {pa.x, pa.y}, dd[2] = {d.x, d.y}, hh[2] = {h.x, h.y};
-  for (int k = 0; k < 2 && crosses; ++k) {
-    if (std::abs(dd[k]) < 1e-15) {
-      crosses = std::abs(p[k]) <= hh[k];
-      continue;
-    }
-    double ta = (-hh[k] - p[k]) / dd[k], tb = (hh[k] - p[k]) / dd[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    crosses = t0 <= t1;
-  }
-  if (crosses) return 0.0;
-  double best = std::min(box.distance_to(a), box.distance_to(b));
-  Vec2 corners[4];
-  box.corners(corners);
-  for (const Vec2& c : corners) best = std::min(best, point_segment_distance(c, a, b));
-  return best;
-}
-
-// Arc length of the projection of `p` on the polyline, searched among the segments that overlap
-// the arc-length window [lo, hi] (the whole path when lo > hi).
-double project_in_window(const std::vector<Vec2>& path, Vec2 p, double lo, double hi) {
-  double best_s = 0.0, best_d2 = std::numeric_limits<double>::infinity(), s0 = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const Vec2 a = path[k - 1], ab = path[k] - a;
-    const double len = norm(ab);
-    const double s1 = s0 + len;
-    if (lo > hi || (s1 >= lo && s0 <= hi)) {
-      double t = len > 0.0 ? std::clamp(dot(p - a, ab) / (len * len), 0.0, 1.0) : 0.0;
-      if (lo <= hi) t = std::clamp(t, len > 0.0 ? (lo - s0) / len : 0.0, len > 0.0 ? (hi - s0) / len : 1.0);
-      t = std::clamp(t, 0.0, 1.0);
-      const double d2 = squared_norm(p - (a + ab * t));
-      if (d2 < best_d2) best_d2 = d2, best_s = s0 + t * len;
-    }
-    s0 = s1;
-  }
-  return best_s;
-}
-
-// Point and left normal of the polyline at arc length s (clamped to its ends).
-void path_frame_at(const std::vector<Vec2>& path, double s, Vec2& point, Vec2& normal) {
-  double s0 = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const Vec2 ab = path[k] - path[k - 1];
-    const double len = norm(ab);
-    if ((s <= s0 + len || k + 1 == path.size()) && len > 0.0) {
-      const double t = std::clamp((s - s0) / len, 0.0, 1.0);
-      point = path[k - 1] + ab * t;
-      normal = perp(ab / len);
-      return;
-    }
-    s0 += len;
-  }
-  point = path.back();
-  normal = {0.0, 1.0};
-}
-
-double polyline_length(const std::vector<Vec2>& path) {
-  double L = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) L += distance(path[k - 1], path[k]);
-  return L;
-}
-
 }  // namespace
 
 const char* to_string(GuidanceStatus s) {
@@ -109,7 +36,6 @@ GuidancePlanner::GuidancePlanner(GuidanceParams params) : params_(params) {
   // Workspace sized once: at most samples + 2 nodes, two edges per connector.
   const auto n = static_cast<std::size_t>(std::max(params_.samples, 0) + 2);
   inflated_.reserve(64);
-  boxes_.reserve(64);
   contains_start_.reserve(64);
   nodes_.reserve(n);
   parent_.reserve(n);
@@ -131,34 +57,23 @@ GuidancePlanner::GuidancePlanner(GuidanceParams params) : params_(params) {
   path_.reserve(256);
 }
 
-bool GuidancePlanner::point_blocked(Vec2 p, std::size_t k) const {
-  const Circle& c = inflated_[k];
-  if (squared_norm(p - c.c) > c.r * c.r) return false;  // outside the bounding circle: clear
-  return !params_.box_geometry || boxes_[k].distance_to(p) <= inflate_;
-}
-
-bool GuidancePlanner::segment_blocked(Vec2 a, Vec2 b, std::size_t k) const {
-  if (!segment_meets(a, b, inflated_[k])) return false;
-  return !params_.box_geometry || segment_box_distance(a, b, boxes_[k]) <= inflate_;
-}
-
 bool GuidancePlanner::point_free(Vec2 p) const {
-  for (std::size_t k = 0; k < inflated_.size(); ++k)
-    if (point_blocked(p, k)) return false;
+  for (const Circle& c : inflated_)
+    if (squared_norm(p - c.c) <= c.r * c.r) return false;
   return true;
 }
 
 bool GuidancePlanner::segment_free(Vec2 a, Vec2 b) const {
-  for (std::size_t k = 0; k < inflated_.size(); ++k)
-    if (segment_blocked(a, b, k)) return false;
+  for (const Circle& c : inflated_)
+    if (segment_meets(a, b, c)) return false;
   return true;
 }
 
 bool GuidancePlanner::segment_free_from_start(Vec2 b) const {
-  // Obstacles whose inflated region already contains the robot do not block its way out.
+  // Circles that already contain the robot do not block its way out.
   const Vec2 a = nodes_.front();
   for (std::size_t k = 0; k < inflated_.size(); ++k)
-    if (!contains_start_[k] && segment_blocked(a, b, k)) return false;
+    if (!contains_start_[k] && segment_meets(a, b, inflated_[k])) return false;
   return true;
 }
 
@@ -262,50 +177,16 @@ void GuidancePlanner::smooth_path() {
 GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed) {
   GuidanceResult res;
   const Vec2 start = obs.pose.p;
+  const Vec2 goal = obs.goal;
 
-  // 1. Visible obstacles (boxes, or their bounding circles) inflated by the robot's bounding
-  // radius + margin.
-  inflate_ = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
+  // 1. Visible obstacles' bounding circles inflated by the robot's bounding radius + margin.
+  const double inflate = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
   inflated_.clear();
-  boxes_.clear();
   contains_start_.clear();
   for (const VisibleObstacle& o : obs.obstacles) {
-    inflated_.push_back(Circle{o.bound.c, o.bound.r + inflate_});
-    boxes_.push_back(o.box);
-    contains_start_.push_back(point_blocked(start, inflated_.size() - 1) ? 1 : 0);
-  }
-
-  // The target: the goal, or with a bending reference path the point of the path v_ref·T_h
-  // (at least lookahead_min) ahead of the robot's progress along it, moved forward or sideways to
-  // the first free spot; the rest of the path from there is appended to the result.
-  const std::vector<Vec2>* ref = obs.reference_path;
-  const bool follow = params_.follow_path && ref != nullptr && ref->size() >= 3;
-  Vec2 goal = obs.goal;
-  double s_target = 0.0, ref_length = 0.0;
-  if (follow) {
-    ref_length = polyline_length(*ref);
-    if (obs.step == 0 || !(progress_ >= 0.0)) progress_ = project_in_window(*ref, start, 1.0, 0.0);
-    else progress_ = std::max(progress_, project_in_window(*ref, start, progress_ - 1.0, progress_ + params_.progress_window));
-    const double reach = std::max(std::max(obs.v_ref, 0.0) * params_.horizon_time, params_.lookahead_min);
-    s_target = std::min(progress_ + reach, ref_length);
-    Vec2 n;
-    path_frame_at(*ref, s_target, goal, n);
-    if (!point_free(goal) && s_target < ref_length) {
-      bool found = false;
-      for (double ds = 0.0; ds <= params_.window_ahead + 4.0 && !found; ds += 0.5)
-        for (double dd = 0.0; dd <= params_.path_half_width && !found; dd += 0.5)
-          for (double side : {1.0, -1.0}) {
-            Vec2 q, nq;
-            path_frame_at(*ref, std::min(s_target + ds, ref_length), q, nq);
-            q = q + nq * (side * dd);
-            if (point_free(q)) {
-              goal = q;
-              s_target = std::min(s_target + ds, ref_length);
-              found = true;
-              break;
-            }
-          }
-    }
+    const Circle c{o.bound.c, o.bound.r + inflate};
+    inflated_.push_back(c);
+    contains_start_.push_back(squared_norm(start - c.c) <= c.r * c.r ? 1 : 0);
   }
 
   // Start and goal are the first two guards, each its own component.
@@ -324,15 +205,6 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
       path_.push_back(start);
       path_.push_back(goal);
     }
-    if (follow && s_target < ref_length) {
-      // The reference path beyond the target, to its end (the goal).
-      double s0 = 0.0;
-      for (std::size_t k = 1; k < ref->size(); ++k) {
-        s0 += distance((*ref)[k - 1], (*ref)[k]);
-        if (s0 > s_target + 1e-9) path_.push_back((*ref)[k]);
-      }
-      if (path_.back() != obs.goal) path_.push_back(obs.goal);
-    }
     res.status = status;
     res.fallback = status == GuidanceStatus::kFallback;
     res.path_length = 0.0;
@@ -347,28 +219,18 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   if (!point_free(goal)) return finish(GuidanceStatus::kFallback);
   if (segment_free_from_start(goal)) return finish(GuidanceStatus::kDirect);
 
-  // 2. Sampling window aligned with robot → goal, or the corridor along the reference path.
+  // 2. Sampling window aligned with robot → goal.
   const double goal_dist = distance(start, goal);
   const Vec2 u = (goal - start) / goal_dist;  // goal_dist > 0 here: a free zero-length path is direct
   const Vec2 n = perp(u);
   const double ahead = std::min(goal_dist, obs.sensor.range) + params_.window_ahead;
-  const double s_lo = progress_ - params_.window_back, s_hi = s_target + params_.window_ahead;
   Rng rng(seed);
 
   // 3. Visibility-PRM: keep guards and connectors only.
   for (int s = 0; s < params_.samples; ++s) {
-    Vec2 q;
-    if (follow) {
-      const double along = rng.uniform(s_lo, s_hi);
-      const double across = rng.uniform(-params_.path_half_width, params_.path_half_width);
-      Vec2 c, cn;
-      path_frame_at(*ref, along, c, cn);
-      q = c + cn * across;
-    } else {
-      const double a = rng.uniform(-params_.window_back, ahead);
-      const double b = rng.uniform(-params_.window_half_width, params_.window_half_width);
-      q = start + u * a + n * b;
-    }
+    const double a = rng.uniform(-params_.window_back, ahead);
+    const double b = rng.uniform(-params_.window_half_width, params_.window_half_width);
+    const Vec2 q = start + u * a + n * b;
     if (!point_free(q)) continue;
     // Every guard q can see, with its component.
     seen_roots_.clear();

@@ -57,16 +57,6 @@ struct GuidanceParams {
   double window_half_width = 6.0;  // half width across robot→goal, m
   double shortcut_step = 0.5;      // resampling step of the shortcutting pass, m
   double useful_cycle_ratio = 1.05;  // keep a same-component connector when it shortens by this factor; ≤ 0 disables
-  // Obstacles as their oriented boxes inflated by the robot's bounding radius + margin (false:
-  // their bounding circles inflated the same way, as the paper's circle constraints see them).
-  bool box_geometry = true;
-  // Follow a bending reference path (three or more points): the target is the path's point
-  // max(v_ref·T_h, lookahead_min) ahead of the robot's progress along it, and samples are drawn in
-  // a corridor of ±path_half_width around the path (false: head for the goal, as with a straight path).
-  bool follow_path = true;
-  double lookahead_min = 4.0;      // m
-  double path_half_width = 4.0;    // m
-  double progress_window = 6.0;    // progress along the path is searched up to this far ahead per call, m
 };
 
 enum class GuidanceStatus {
@@ -110,8 +100,6 @@ class GuidancePlanner {
   static Vec2 point_at_arc_length(const std::vector<Vec2>& polyline, double s);
 
  private:
-  bool point_blocked(Vec2 p, std::size_t k) const;            // p within obstacle k's inflated region
-  bool segment_blocked(Vec2 a, Vec2 b, std::size_t k) const;  // [a, b] meets it
   bool segment_free(Vec2 a, Vec2 b) const;
   bool segment_free_from_start(Vec2 b) const;
   bool point_free(Vec2 p) const;
@@ -122,10 +110,7 @@ class GuidancePlanner {
   void smooth_path();
 
   GuidanceParams params_;
-  std::vector<Circle> inflated_;                 // bounding circles + inflation (a pre-test with boxes)
-  std::vector<OrientedBox> boxes_;               // the obstacles' boxes
-  double inflate_ = 0.0;                         // robot bounding radius + margin, m
-  double progress_ = -1.0;                       // arc length reached along the reference path, m
+  std::vector<Circle> inflated_;
   std::vector<unsigned char> contains_start_;  // inflated_[k] contains the start
   std::vector<Vec2> nodes_;
   std::vector<int> parent_;                    // union-find over nodes
