@@ -31,8 +31,10 @@ class RenderEndings : public testing::TempDirTest {
     return p;
   }
 
-  // Runs the episode, returns its result.json, and renders it (skipping when OSMesa is absent).
-  nlohmann::json run_and_render(const fs::path& yaml, const std::vector<std::string>& extra_args) {
+  // Runs the episode, returns its result.json, and renders it at `times` (skipping when OSMesa is
+  // absent). `times` must lie within the recorded episode (render refuses others).
+  nlohmann::json run_and_render(const fs::path& yaml, const std::vector<std::string>& extra_args,
+                                const std::string& times = "0.5") {
     const fs::path out = dir_ / (yaml.stem().string() + "-out");
     std::vector<std::string> args = {"run", yaml.string(), "--planner", "tracker", "--out", out.string()};
     args.insert(args.end(), extra_args.begin(), extra_args.end());
@@ -40,13 +42,13 @@ class RenderEndings : public testing::TempDirTest {
     EXPECT_EQ(run.code(), 0) << run.text;
     std::ifstream in(out / "result.json");
     const nlohmann::json result = nlohmann::json::parse(in);
-    const auto render = run_occnav({"render", out.string(), "--times", "0.5", "--size", "64x64"}, dir_);
+    const auto render = run_occnav({"render", out.string(), "--times", times, "--size", "64x64"}, dir_);
     if (render.code() == 2 && render.text.find("unavailable") != std::string::npos) {
       rendered_ = false;
       return result;
     }
     EXPECT_EQ(render.code(), 0) << render.text;
-    // The last step at or before t = 0.5 s: the one at 0.5 s, or the start when none was recorded.
+    // The step at `times`, or the start when none was recorded.
     EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshot_t000.50.png") ||
                 fs::exists(out / "snapshots" / "snapshot_t000.00.png"))
         << render.text;
@@ -109,7 +111,7 @@ TEST_F(RenderEndings, Error) {
   // A wall-clock limit far below one control step's cost ends the episode with an error status
   // before its first plan: no step is recorded, and render draws the start.
   const auto r = run_and_render(scenario("err", "obstacles:\n  - {name: Box, center: [6, 3]}\n"),
-                                {"--wall-clock-limit", "1e-9"});
+                                {"--wall-clock-limit", "1e-9"}, "0");
   EXPECT_EQ(r["status"].get<std::string>().rfind("error:", 0), 0u) << r["status"];
   if (rendered_ && r["metrics"]["steps"].get<long>() == 0) {
     EXPECT_TRUE(fs::exists(dir_ / "err-out" / "snapshots" / "snapshot_t000.00.png"));
