@@ -74,7 +74,7 @@ set(OCCNAV_WRITE_COMMIT ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${OCCNA
 execute_process(COMMAND ${OCCNAV_WRITE_COMMIT})
 add_custom_target(occnav_git_commit COMMAND ${OCCNAV_WRITE_COMMIT} BYPRODUCTS ${OCCNAV_COMMIT_SRC} VERBATIM)
 
-# ---- libraries, one per layer (DESIGN.md §2); occnav::core bundles them ----
+# ---- libraries, one per layer (docs/DESIGN.md §2); occnav::core bundles them ----
 function(occnav_layer name)
   cmake_parse_arguments(L "" "" "DIRS;DEPS" ${ARGN})
   set(srcs)

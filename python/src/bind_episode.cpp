@@ -203,7 +203,7 @@ void bind_episode(py::module_& m) {
       .def_property_readonly("wall_s", [](const PyResult& r) { return r.wall_s; },
                              "Wall time of the C++ episode alone (run_episode, GIL released), s; 0 from Episode.")
       .def_property_readonly("metrics", [](const PyResult& r) { return metrics_dict(r.result.metrics); },
-                             "The metrics of DESIGN.md §4 {key: float} (flags 0/1), plus first_collision_obstacle.")
+                             "The metrics of docs/DESIGN.md §4 {key: float} (flags 0/1), plus first_collision_obstacle.")
       .def_property_readonly("trace", [](const PyResult& r) { return trace_columns(r.result.record.trace); },
                              "The trace, one NumPy array per trace.csv column (one entry per control step).")
       .def_property_readonly("events", [](const PyResult& r) { return events_list(r.result.record.events); },

@@ -1,4 +1,4 @@
-// The episode loop (DESIGN.md §1): at the physics rate the car integrates and the world steps;
+// The episode loop (docs/DESIGN.md §1): at the physics rate the car integrates and the world steps;
 // at the control rate perception builds an Observation, the planner plans, and the recorder
 // writes a trace row. Events (first sight, mover start, collision, closest approach, goal) are
 // stamped with physics-rate times.
@@ -73,7 +73,7 @@ struct EpisodeSim::Impl {
     row.v = vs.v;
     row.omega = vs.omega;
     row.steer = vs.steer;
-    // Velocity in the frame of the reference path at the robot's projection (DESIGN.md §4).
+    // Velocity in the frame of the reference path at the robot's projection (docs/DESIGN.md §4).
     const PathProjection proj = project_on_path(scenario.reference_path, vs.pose.p);
     row.v_lon = dot(vs.velocity, proj.tangent);
     row.v_lat = dot(vs.velocity, perp(proj.tangent));

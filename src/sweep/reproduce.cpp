@@ -299,7 +299,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
        "from generated scenes (`occnav generate --family NAME`; the suites use the `crossing` family, the paper's kind "
        "of scene: a route past occluder/mover pairs on alternate sides with room to swing out, placement, offsets, "
        "speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
-       "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, DESIGN.md §4).\n\n";
+       "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, docs/DESIGN.md §4).\n\n";
 
   for (const auto& part : parts) {
     const bool t1 = part.layout == TableLayout::kComparison;

@@ -1,4 +1,4 @@
-// The metrics of DESIGN.md §4, one definition used everywhere (results, sweeps, tables, checks).
+// The metrics of docs/DESIGN.md §4, one definition used everywhere (results, sweeps, tables, checks).
 #pragma once
 
 #include <string>
@@ -35,7 +35,7 @@ struct EpisodeMetrics {
   double stall_clearance = -1.0;      // footprint clearance when the stall rule fired, m; -1 without
   int steps = 0;                      // control steps
 
-  // (key, value) in a fixed order; booleans as 0/1. Keys are the ones DESIGN.md §4 names.
+  // (key, value) in a fixed order; booleans as 0/1. Keys are the ones docs/DESIGN.md §4 names.
   std::vector<std::pair<std::string, double>> numeric() const;
 };
 

@@ -13,7 +13,7 @@
 namespace occnav {
 
 // One control step of the trace. "lat"/"lon" are relative to the reference path at the robot's
-// projection (DESIGN.md §4): lon along its tangent, lat along its left normal.
+// projection (docs/DESIGN.md §4): lon along its tangent, lat along its left normal.
 struct TraceRow {
   double t = 0.0;            // s
   Pose pose;                 // footprint centre

@@ -1,5 +1,5 @@
 // The CMPC family: the paper's occlusion-aware Consistent MPC and the three baselines that are
-// configurations of the same machinery (paper Section IV and V-A; DESIGN.md §3).
+// configurations of the same machinery (paper Section IV and V-A; docs/DESIGN.md §3).
 //
 //   cmpc       3 branches (no risk regions; v_obs,max = 0.5 m/s; 1.0 m/s), N_c = 8 (T_c = 2 s)
 //   cmpc0      the same branches, N_c = 0; executes the most conservative branch's first input

@@ -1,8 +1,7 @@
 // The Control-Tree baseline (Phiquepal & Toussaint, "Control-Tree Optimization: an approach to MPC
 // under discrete Partial Observability", ICRA 2021; code ControlTrees/icra2021), adapted to
 // occnav's world: "a distributed ADMM-based branch MPC that incorporates obstacle visibility but
-// excludes risk region considerations" (paper Section V-A). Notes on the original:
-// shared/notes/control-tree.md.
+// excludes risk region considerations" (paper Section V-A).
 //
 // Tree: one branching point after a shared trunk of `trunk_steps` steps (default 4 = 1 s at
 // dt = 0.25 s, the original's first phase), over the same horizon N, unicycle model and cost

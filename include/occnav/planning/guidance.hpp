@@ -1,6 +1,6 @@
 // Guidance point for the horizon end (the target of C_guide in eq. (cost)) from a visibility-PRM
 // over the visible obstacles (the paper's "Visual-PRM"; de Groot et al., ICRA 2023; Siméon,
-// Laumond and Nissoux, 2000; notes in shared/notes/guidance.md).
+// Laumond and Nissoux, 2000).
 //
 // One call of GuidancePlanner::plan():
 //   1. Obstacles: the bounding circles of the visible obstacles at their current positions,

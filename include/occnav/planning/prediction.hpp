@@ -1,4 +1,4 @@
-// Constant-velocity prediction of visible obstacles (DESIGN.md §3: visible movers are given with
+// Constant-velocity prediction of visible obstacles (docs/DESIGN.md §3: visible movers are given with
 // their current velocity; prediction is constant velocity). Static obstacles have velocity 0, so
 // the same calls serve both. `t` is the time ahead of the observation, s (e.g. k·dt for step k).
 #pragma once

@@ -7,7 +7,7 @@
 // The Renderer interface hides the back end: with OSMesa (OCCNAV_HAVE_OSMESA) it rasterises with
 // llvmpipe into a 4× multisampled framebuffer; without it, make_renderer() returns a stub whose
 // available() is false and whose render() throws RenderUnavailable. All OSMesa renderers of a
-// process share one GL context, created on the first render and reused (DESIGN.md §6); render()
+// process share one GL context, created on the first render and reused (docs/DESIGN.md §6); render()
 // may be called from any thread (calls are serialised).
 #pragma once
 

@@ -2,7 +2,7 @@
 // baselines/) per planner group and per case, under per-metric rules stored in the baseline:
 // a direction (lower or higher is better), a relative and an absolute tolerance, and whether the
 // metric gates (a regression fails the check) or is only reported. Metric keys are those of
-// DESIGN.md §4 (EpisodeMetrics::numeric()).
+// docs/DESIGN.md §4 (EpisodeMetrics::numeric()).
 //
 //   {"format": "occnav-baseline/1", "suite_name": "...", "suite_hash": "...",
 //    "rules": {"collision": {"direction": "lower", "rel_tol": 0, "abs_tol": 0, "gate": true}, ...},

@@ -1,4 +1,4 @@
-// PNG files through libpng (DESIGN.md §6: faster than stb_image_write here).
+// PNG files through libpng (docs/DESIGN.md §6: faster than stb_image_write here).
 #include "occnav/render/image.hpp"
 
 #include <cstdio>

@@ -1,12 +1,12 @@
 // The OSMesa back end: llvmpipe, compatibility-profile OpenGL, client-side vertex arrays, drawn
 // into a 4× multisampled framebuffer object that is resolved (blit) into a single-sample one and
-// read back. One context per process, created on first use and kept (DESIGN.md §6: creation
+// read back. One context per process, created on first use and kept (docs/DESIGN.md §6: creation
 // ≈ 40 ms, first frame ≈ 120 ms); calls are serialised by a mutex and the context is made current
 // on the calling thread each time, so any thread may render.
 //
 // Built as its own module, loaded on first use (gl_module_abi.hpp says why); exceptions stay inside.
 //
-// Gotchas handled here (DESIGN.md §6): only OSMesa is linked for GL symbols (never libGL);
+// Gotchas handled here (docs/DESIGN.md §6): only OSMesa is linked for GL symbols (never libGL);
 // glFinish() before reading; GL rows come bottom first — the projection maps our y-down pixel
 // rows onto GL rows 0..h-1 in order, so glReadPixels returns the top image row first, no flip.
 #define GL_GLEXT_PROTOTYPES 1

@@ -1,4 +1,4 @@
-// Determinism whatever the thread count (DESIGN.md §1): the same cmpc episode — three branches
+// Determinism whatever the thread count (docs/DESIGN.md §1): the same cmpc episode — three branches
 // solved in parallel by TBB — run with one worker thread and with two gives identical traces;
 // only the measured times may differ.
 #include <gtest/gtest.h>
