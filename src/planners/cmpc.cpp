@@ -80,7 +80,7 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       // Recovery after failed solves (ours; the paper gives no failure handling).
       {"recovery_iterations", K::kInteger, 60.0, "", 0, 100000, {},
        "ADMM iteration limit of the solves that follow a failed one (0: max_iterations)"},
-      {"recovery_relax_after", K::kInteger, 5.0, "steps", 0, 100000, {},
+      {"recovery_relax_after", K::kInteger, 0.0, "steps", 0, 100000, {},
        "consecutive failed solves after which the risk regions are relaxed one level (0: never)"},
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
