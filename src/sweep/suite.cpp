@@ -184,8 +184,9 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
       }
       std::vector<std::pair<std::string, std::string>> kv;
       for (const auto& [key, val] : params.entries()) {
+        const std::string& name = key;  // a structured binding cannot be captured before C++20 in clang 14
         const bool known = declared.empty() || std::any_of(declared.begin(), declared.end(),
-                                                           [&](const ParamSet& d) { return d.has(key); });
+                                                           [&](const ParamSet& d) { return d.has(name); });
         if (!known)
           val.fail("planner_params." + planner + ": '" + key + "' is not a parameter of " +
                    (planner == "*" ? std::string("any of the suite's planners") : "planner '" + planner + "'") +
