@@ -46,8 +46,11 @@ void add_visible_obstacles(const Observation& obs, const std::vector<int>& order
     Vec2 vel;
     double dist;
   };
-  std::vector<Piece> pieces;
-  std::vector<Circle> cover;
+  // Scratch kept per thread (branches may be filled in parallel): no allocation once grown.
+  thread_local std::vector<Piece> pieces;
+  thread_local std::vector<Circle> cover;
+  pieces.clear();
+  cover.clear();
   for (int idx : order) {
     const auto& o = obs.obstacles[idx];
     box_cover(o.box, o.bound.r, cover);
