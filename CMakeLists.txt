@@ -100,14 +100,13 @@ target_compile_definitions(occnav_base PUBLIC
   OCCNAV_VERSION="${PROJECT_VERSION}"
   OCCNAV_BUILD_TYPE="${CMAKE_BUILD_TYPE}" OCCNAV_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   OCCNAV_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+occnav_layer(occnav_scenegen DIRS scenegen DEPS occnav_base)
 occnav_layer(occnav_sim DIRS sim DEPS occnav_base box2d::box2d)
+occnav_layer(occnav_solver DIRS solver DEPS occnav_base Eigen3::Eigen TBB::tbb)
 occnav_layer(occnav_planning DIRS planning DEPS occnav_base Eigen3::Eigen TBB::tbb)
-occnav_layer(occnav_planners DIRS planners DEPS occnav_planning)
+occnav_layer(occnav_planners DIRS planners DEPS occnav_planning occnav_solver)
 occnav_layer(occnav_episode DIRS episode DEPS occnav_sim occnav_planners nlohmann_json::nlohmann_json)
-occnav_layer(occnav_sweep DIRS sweep DEPS occnav_episode SQLite::SQLite3 TBB::tbb)
-add_library(occnav_core INTERFACE)
-target_link_libraries(occnav_core INTERFACE occnav_sweep)
-add_library(occnav::core ALIAS occnav_core)
+occnav_layer(occnav_sweep DIRS sweep DEPS occnav_episode occnav_scenegen SQLite::SQLite3 TBB::tbb)
 
 # ---- renderer: OSMesa when present, otherwise a stub that reports "unavailable" ----
 set(OCCNAV_HAVE_OSMESA OFF)
@@ -163,22 +162,10 @@ foreach(asset replay.js:kReplayJs report.css:kReportCss)
 endforeach()
 occnav_layer(occnav_report DIRS report DEPS occnav_sweep occnav_render)
 target_sources(occnav_report PRIVATE ${OCCNAV_REPORT_ASSETS})
-
-# ---- optional Ipopt oracle (issue: external oracle) ----
-set(OCCNAV_HAVE_IPOPT OFF)
-if(OCCNAV_WITH_IPOPT AND PkgConfig_FOUND)
-  pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
-  if(IPOPT_FOUND)
-    set(OCCNAV_HAVE_IPOPT ON)
-  endif()
-endif()
-message(STATUS "occnav: Ipopt oracle ${OCCNAV_HAVE_IPOPT}")
-if(OCCNAV_HAVE_IPOPT)
-  add_library(occnav_oracle STATIC ${CMAKE_SOURCE_DIR}/src/oracle/ipopt_oracle.cpp)
-  target_include_directories(occnav_oracle PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_link_libraries(occnav_oracle PUBLIC occnav_planning PRIVATE PkgConfig::IPOPT occnav_warnings)
-  target_compile_definitions(occnav_oracle PUBLIC OCCNAV_HAVE_IPOPT=1)
-endif()
+# occnav::core bundles every layer (the CLI and the Python module link it).
+add_library(occnav_core INTERFACE)
+target_link_libraries(occnav_core INTERFACE occnav_report)
+add_library(occnav::core ALIAS occnav_core)
 
 # ---- the executable ----
 file(GLOB OCCNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

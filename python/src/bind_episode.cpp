@@ -11,7 +11,7 @@
 #include "convert.hpp"
 #include "occnav/episode/episode.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "python_planner.hpp"
 

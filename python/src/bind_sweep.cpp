@@ -11,7 +11,7 @@
 #include "occnav/sweep/results_db.hpp"
 #include "occnav/sweep/suite.hpp"
 #include "occnav/sweep/sweep.hpp"
-#include "occnav/sweep/table.hpp"
+#include "occnav/report/table.hpp"
 #include "python_planner.hpp"
 
 namespace occnav::py_bind {

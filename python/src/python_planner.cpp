@@ -9,7 +9,7 @@
 
 #include "convert.hpp"
 #include "occnav/planning/planner.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav::py_bind {
 

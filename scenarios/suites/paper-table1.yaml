@@ -8,7 +8,7 @@ scenarios:
   - file: ../paper.yaml
   # 100 generated scenes of the paper's kind (reproduce --quick keeps the first 10): a 36 m route
   # past two occluder/mover pairs on alternate sides, the side opposite each occluder open for
-  # 7.5 m, other blocks at least 3.75 m from the route (include/occnav/sweep/crossing_generator.hpp).
+  # 7.5 m, other blocks at least 3.75 m from the route (include/occnav/scenegen/crossing_generator.hpp).
   # From the paper: 1.5 m blocks, movers hidden behind them from the start, 0.6–1.0 m/s, trigger 2 m.
   - generate:
       family: crossing

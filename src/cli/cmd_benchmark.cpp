@@ -26,7 +26,7 @@
 #include "occnav/core/build_commit.hpp"
 #include "occnav/core/error.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/scenario/loader.hpp"
 
 namespace occnav::cli {

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/sweep/check.hpp"
+#include "occnav/report/check.hpp"
 
 namespace occnav::cli {
 

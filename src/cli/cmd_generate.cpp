@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/scenario/loader.hpp"
-#include "occnav/sweep/scene_family.hpp"
+#include "occnav/scenegen/scene_family.hpp"
 
 namespace occnav::cli {
 

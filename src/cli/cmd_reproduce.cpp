@@ -12,13 +12,13 @@
 #include "commands.hpp"
 #include "occnav/episode/episode.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "occnav/render/video.hpp"
 #include "occnav/report/html_report.hpp"
 #include "occnav/scenario/loader.hpp"
-#include "occnav/sweep/reproduce.hpp"
+#include "occnav/report/reproduce.hpp"
 
 namespace occnav::cli {
 

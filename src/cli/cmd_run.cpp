@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "occnav/scenario/loader.hpp"
 

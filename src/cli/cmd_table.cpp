@@ -8,8 +8,8 @@
 #include "commands.hpp"
 #include "output_staging.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/sweep/robustness_table.hpp"
-#include "occnav/sweep/table.hpp"
+#include "occnav/report/robustness_table.hpp"
+#include "occnav/report/table.hpp"
 
 namespace occnav::cli {
 

@@ -11,7 +11,7 @@
 #include <exception>
 #include <limits>
 
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
 #include "occnav/sim/world.hpp"

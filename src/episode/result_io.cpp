@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav {
 

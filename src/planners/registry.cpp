@@ -1,4 +1,4 @@
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 #include <algorithm>
 #include <cctype>

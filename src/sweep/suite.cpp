@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <set>
 
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "occnav/sweep/hash.hpp"

@@ -10,14 +10,14 @@ endif()
 # ---- solver (issue 3): 3-branch N = 24 consensus solve, warm-started, target ≲ 1 ms median ----
 if(benchmark_FOUND)
   add_executable(bench_solver bench_solver.cpp)
-  target_link_libraries(bench_solver PRIVATE occnav_planning benchmark::benchmark occnav_warnings)
+  target_link_libraries(bench_solver PRIVATE occnav_solver benchmark::benchmark occnav_warnings)
   target_include_directories(bench_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/solver)  # shared test problems
 endif()
 
 # ---- Ipopt oracle (issue 7): occnav's consensus ADMM vs Ipopt on recorded CMPC problems ----
 if(TARGET occnav_oracle)
   add_executable(bench_ipopt_compare ipopt_compare.cpp)
-  target_link_libraries(bench_ipopt_compare PRIVATE occnav_oracle occnav_sweep occnav_warnings)
+  target_link_libraries(bench_ipopt_compare PRIVATE occnav_oracle occnav_episode occnav_scenegen occnav_warnings)
 endif()
 
 # ---- planners (issue 3): plan() of every planner replaying observations recorded on scenarios/paper.yaml;

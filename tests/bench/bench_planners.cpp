@@ -31,7 +31,7 @@
 #include "occnav/core/rng.hpp"
 #include "occnav/episode/episode.hpp"
 #include "occnav/planning/guidance.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/scenario/loader.hpp"
 
 #include <tbb/global_control.h>

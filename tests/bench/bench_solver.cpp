@@ -2,7 +2,7 @@
 //   build-solver/tests/bench/bench_solver --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 // Reported per benchmark: the mean time per solve (Google Benchmark's column) and, as counters,
 // the median and p99 of individual solve() wall times (µs) and mean ADMM iterations.
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 #include "solver_test_problems.hpp"
 
 #include <benchmark/benchmark.h>

@@ -4,7 +4,7 @@
 // paper.yaml and generated corridor scenes), or reads them from a file, then solves each one
 // twice from the same cold start (occnav's: u_prev clamped and rolled out): with occnav's
 // ConsensusSolver (paper options, single thread unless --parallel) and with Ipopt on the stacked
-// NLP of occnav/oracle/ipopt_oracle.hpp (exact Hessian, MUMPS). Both solutions are judged by the
+// NLP of support/ipopt_oracle.hpp (exact Hessian, MUMPS). Both solutions are judged by the
 // same measures (oracle::assess): the objective J = Σ_z ŵ_z·J_z, occnav's constraint violation
 // (m, rad, m/s), the consensus residual. Prints one line per problem, an aggregate, and as its
 // last line:
@@ -35,16 +35,16 @@
 #include <string>
 #include <vector>
 
-#include "occnav/oracle/ipopt_oracle.hpp"
+#include "support/ipopt_oracle.hpp"
 #include "occnav/planners/cmpc.hpp"
-#include "occnav/planning/registry.hpp"
-#include "occnav/planning/solver/consensus_solver.hpp"
-#include "occnav/planning/solver/problem_io.hpp"
+#include "occnav/planners/registry.hpp"
+#include "occnav/solver/consensus_solver.hpp"
+#include "support/problem_io.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
 #include "occnav/sim/world.hpp"
-#include "occnav/sweep/scene_family.hpp"
+#include "occnav/scenegen/scene_family.hpp"
 
 namespace {
 

@@ -8,12 +8,12 @@ endif()
 
 set(OCCNAV_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
-foreach(lib occnav_base occnav_sweep)
+foreach(lib occnav_base occnav_sweep occnav_report)
   target_compile_options(${lib} PRIVATE ${OCCNAV_FUZZ_FLAGS})
 endforeach()
 
 add_executable(fuzz_loaders fuzz_loaders.cpp)
-target_link_libraries(fuzz_loaders PRIVATE occnav_sweep occnav_warnings)
+target_link_libraries(fuzz_loaders PRIVATE occnav_report occnav_warnings)
 target_compile_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g)
 target_link_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
 

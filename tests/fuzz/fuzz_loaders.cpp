@@ -15,7 +15,7 @@
 
 #include "occnav/core/error.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/sweep/check.hpp"
+#include "occnav/report/check.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/sweep/suite.hpp"
 

@@ -10,7 +10,7 @@
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
 #include "occnav/planning/plan.hpp"
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 
 namespace occnav::branch {
 

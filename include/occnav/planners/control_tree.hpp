@@ -75,8 +75,8 @@
 #include "occnav/planners/branch_common.hpp"
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/occlusion.hpp"
-#include "occnav/planning/registry.hpp"
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/planners/registry.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 
 namespace occnav {
 

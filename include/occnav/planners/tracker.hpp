@@ -3,7 +3,7 @@
 // stands on the path).
 #pragma once
 
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav {
 

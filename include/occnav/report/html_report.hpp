@@ -14,8 +14,8 @@
 
 #include "occnav/episode/record.hpp"
 #include "occnav/scenario/scenario.hpp"
-#include "occnav/sweep/notable.hpp"
-#include "occnav/sweep/report_summary.hpp"
+#include "occnav/report/notable.hpp"
+#include "occnav/report/report_summary.hpp"
 
 namespace occnav {
 

@@ -28,7 +28,7 @@
 
 #include "occnav/planning/params.hpp"
 #include "occnav/scenario/scenario.hpp"
-#include "occnav/sweep/scene_family.hpp"
+#include "occnav/scenegen/scene_family.hpp"
 
 namespace occnav {
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "occnav/episode/episode.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "occnav/episode/episode.hpp"
 #include "occnav/episode/result_io.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav {
 namespace {

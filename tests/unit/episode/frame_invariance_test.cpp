@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "occnav/episode/episode.hpp"
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 #include "occnav/scenario/loader.hpp"
 
 namespace occnav {

@@ -2,7 +2,7 @@
 // the objective gradient, every constraint row's Jacobian, the objective's Hessian and every row's
 // Hessian (the unicycle's cos/sin curvature and the circles' −2I included). Also the triplet
 // structure Ipopt relies on: lower triangle, no duplicates, and rows/bounds as documented.
-#include "occnav/oracle/ipopt_oracle.hpp"
+#include "support/ipopt_oracle.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // where both converge to the same local solution, occnav's trajectories and objective are within
 // the ADMM tolerances of Ipopt's, and occnav's constraint violation is within its feasibility
 // tolerance. Problems: a straight run, one obstacle detour, two branches with consensus.
-#include "occnav/oracle/ipopt_oracle.hpp"
+#include "support/ipopt_oracle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 
 namespace occnav::oracle {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "occnav/planning/registry.hpp"
+#include "occnav/planners/registry.hpp"
 
 namespace occnav {
 namespace {

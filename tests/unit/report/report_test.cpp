@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "occnav/report/html_report.hpp"
-#include "occnav/sweep/notable.hpp"
-#include "occnav/sweep/report_summary.hpp"
+#include "occnav/report/notable.hpp"
+#include "occnav/report/report_summary.hpp"
 
 namespace occnav {
 namespace {

@@ -1,7 +1,7 @@
 // Small crafted problems shared by the solver tests and the solver benchmark.
 #pragma once
 
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 
 #include <cmath>
 

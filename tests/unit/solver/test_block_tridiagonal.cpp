@@ -1,5 +1,5 @@
 // The block-tridiagonal Cholesky equals a dense Eigen LDLT solve.
-#include "occnav/planning/solver/block_tridiagonal.hpp"
+#include "occnav/solver/block_tridiagonal.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The consensus ADMM solver on small crafted problems: known optimum, detours, consensus, input
 // limits, warm start, determinism across thread counts, fault injection, input validation.
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 #include "solver_test_problems.hpp"
 
 #include <Eigen/Dense>

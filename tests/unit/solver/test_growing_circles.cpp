@@ -1,7 +1,7 @@
 // Growing (time-indexed) risk circles, the seeded restart after a failure and the heading
 // unwrapping of the warm start: hand-derived values on small problems.
-#include "occnav/planning/solver/consensus_solver.hpp"
-#include "occnav/planning/solver/problem_io.hpp"
+#include "occnav/solver/consensus_solver.hpp"
+#include "support/problem_io.hpp"
 #include "solver_test_problems.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The augmented Lagrangian's gradient against central finite differences, and the Gauss-Newton
 // Hessian's structure.
-#include "occnav/planning/solver/lagrangian.hpp"
+#include "occnav/solver/lagrangian.hpp"
 #include "solver_test_problems.hpp"
 
 #include <Eigen/Dense>

@@ -1,6 +1,6 @@
 // No heap allocation inside solve() after set-up: global operator new is replaced in this test
 // program and counts calls while `g_counting` is on (Drake's LimitMalloc idea).
-#include "occnav/planning/solver/consensus_solver.hpp"
+#include "occnav/solver/consensus_solver.hpp"
 #include "solver_test_problems.hpp"
 
 #include <gtest/gtest.h>

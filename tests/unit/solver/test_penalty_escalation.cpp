@@ -7,8 +7,8 @@
 
 #include <sstream>
 
-#include "occnav/planning/solver/consensus_solver.hpp"
-#include "occnav/planning/solver/problem_io.hpp"
+#include "occnav/solver/consensus_solver.hpp"
+#include "support/problem_io.hpp"
 
 namespace occnav::solver {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "occnav/sweep/check.hpp"
+#include "occnav/report/check.hpp"
 #include "sweep_test_util.hpp"
 
 namespace occnav {

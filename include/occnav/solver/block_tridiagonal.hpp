@@ -1,0 +1,32 @@
+// Symmetric positive-definite block-tridiagonal systems with 5×5 blocks: the Newton matrix of one
+// branch in stage ordering (problem.hpp). Block Cholesky factorisation H = L·Lᵀ with L block lower
+// bidiagonal, O(N) work, fixed-size Eigen blocks, no heap.
+//
+//       ⎡ D_0  E_1ᵀ             ⎤            ⎡ L_0               ⎤
+//   H = ⎢ E_1  D_1  E_2ᵀ        ⎥ ,     L =  ⎢ C_1  L_1          ⎥
+//       ⎢      E_2  D_2   ⋱     ⎥            ⎢      C_2  L_2     ⎥
+//       ⎣            ⋱    D_N−1 ⎦            ⎣            ⋱   ⋱  ⎦
+//
+// E_k is the block of row-stage k and column-stage k−1 (E_0 is unused).
+#pragma once
+
+#include "occnav/solver/problem.hpp"
+
+namespace occnav::solver {
+
+// Factor and solve storage for one horizon (caller-owned, e.g. part of a solver workspace).
+struct BlockTridiagonalFactor {
+  std::array<StageMat, kMaxHorizon> l{};  // lower-triangular diagonal factors L_k
+  std::array<StageMat, kMaxHorizon> c{};  // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
+  int n = 0;                              // number of block rows of the last factorisation
+};
+
+// Factors H + damping·I (blocks d[0..n), e[1..n)). Returns false, leaving `f` unusable, when a
+// pivot block is not positive definite (the caller raises the damping and retries).
+bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, double damping,
+                              BlockTridiagonalFactor& f);
+
+// Solves (H + damping·I)·x = b with a factor from factor_block_tridiagonal; x may alias b.
+void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x);
+
+}  // namespace occnav::solver

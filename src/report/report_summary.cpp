@@ -1,0 +1,120 @@
+#include "occnav/report/report_summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "occnav/scenegen/scene_family.hpp"
+
+namespace occnav {
+
+const std::vector<PaperRow>& paper_rows(TableLayout layout) {
+  // Quoted from the paper's Tables I and II.
+  static const std::vector<PaperRow> t1 = {
+      {"Control-Tree", "control-tree", "YES", 3.34, 7.34, 45.03},
+      {"Single hypothesis MPC without risk region", "mpc-best", "YES", 2.27, 3.67, 19.84},
+      {"Single hypothesis MPC with risk region", "mpc-worst", "NO", 3.04, 7.56, 21.15},
+      {"CMPC-0", "cmpc0", "NO", 2.55, 7.01, 38.01},
+      {"CMPC", "cmpc", "NO", 1.88, 3.65, 40.78}};
+  static const std::vector<PaperRow> t2 = {{"0", "", "", 2.55, 7.01, 38.01},
+                                           {"1", "", "", 2.34, 4.74, 39.32},
+                                           {"2", "", "", 1.88, 3.65, 40.78},
+                                           {"5", "", "", 2.22, 5.28, 47.18}};
+  return layout == TableLayout::kComparison ? t1 : t2;
+}
+
+std::string paper_table_md(TableLayout layout) {
+  const bool t1 = layout == TableLayout::kComparison;
+  std::string s = t1 ? "| Algorithm | Collision | Max Lat. Vel. Variance (m/s) | Peak Lat. Acc. (m/s²) | Avg. Solving Time (ms) |\n"
+                       "|:---|:---:|---:|---:|---:|\n"
+                     : "| Consensus Segment Length T_c (s) | Max Lat. Vel. Variance (m/s) | Peak Lat. Acc. (m/s²) | Avg. Solving Time (ms) |\n"
+                       "|---:|---:|---:|---:|\n";
+  for (const PaperRow& r : paper_rows(layout)) {
+    const bool best = t1 && r.planner == "cmpc";  // the paper prints its method in bold
+    const auto cell = [&](const std::string& text) { return best ? "**" + text + "**" : text; };
+    char nums[96];
+    std::snprintf(nums, sizeof nums, "%.2f", r.lat_vel_range);
+    std::string line = "| " + cell(r.algorithm) + " | ";
+    if (t1) line += cell(r.collision) + " | ";
+    line += cell(nums) + " | ";
+    std::snprintf(nums, sizeof nums, "%.2f", r.peak_lat_acc);
+    line += cell(nums) + " | ";
+    std::snprintf(nums, sizeof nums, "%.2f", r.solve_ms);
+    line += cell(nums) + " |\n";
+    s += line;
+  }
+  return s;
+}
+
+std::string family_scope(const std::string& family, std::size_t scenes) {
+  const auto& generated = SceneFamily::names();
+  return std::find(generated.begin(), generated.end(), family) != generated.end()
+             ? std::to_string(scenes) + " generated `" + family + "` scenes"
+             : "the scenario `" + family + "`";
+}
+
+std::vector<ReportSection> summarize_part(const std::string& part, TableLayout layout, const std::vector<EpisodeRow>& rows) {
+  std::vector<std::string> families;
+  for (const auto& r : rows)
+    if (std::find(families.begin(), families.end(), r.family) == families.end()) families.push_back(r.family);
+  std::vector<ReportSection> out;
+  for (const auto& fam : families) {
+    ReportSection sec;
+    sec.part = part;
+    sec.layout = layout;
+    sec.family = fam;
+    std::set<std::string> seen;
+    for (const auto& r : rows)
+      if (r.family == fam) {
+        if (seen.insert(r.scenario_hash).second) ++sec.scenes;
+        sec.rows.push_back(r);
+      }
+    sec.scope = family_scope(fam, sec.scenes);
+    TableFilter filter;
+    filter.family = fam;
+    sec.table = build_table(rows, layout, filter);
+    // How many episodes reached the goal: a planner that never collides because it stalls
+    // (the deadlock stop, or the time limit) shows here, not in the collision column.
+    std::vector<std::pair<std::string, std::pair<int, int>>> reached;
+    for (const auto& r : sec.rows) {
+      if (r.status != "ok") continue;
+      const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+      auto it = std::find_if(reached.begin(), reached.end(), [&](const auto& e) { return e.first == key; });
+      if (it == reached.end()) it = reached.insert(reached.end(), {key, {0, 0}});
+      it->second.first += r.metric("success") > 0.5 ? 1 : 0;
+      ++it->second.second;
+    }
+    std::string line = "Goal reached (episodes): ";
+    for (std::size_t i = 0; i < reached.size(); ++i)
+      line += (i ? ", " : "") + reached[i].first + " " + std::to_string(reached[i].second.first) + "/" +
+              std::to_string(reached[i].second.second);
+    sec.goal_reached = line + ".";
+    out.push_back(std::move(sec));
+  }
+  return out;
+}
+
+std::vector<FamilyClaims> claims_by_family(const std::vector<ReportSection>& table1,
+                                           const std::vector<ReportSection>& table2) {
+  std::vector<std::string> families;
+  for (const auto* secs : {&table1, &table2})
+    for (const auto& s : *secs)
+      if (std::find(families.begin(), families.end(), s.family) == families.end()) families.push_back(s.family);
+  std::vector<FamilyClaims> out;
+  for (const auto& fam : families) {
+    const ReportSection* s1 = nullptr;
+    const ReportSection* s2 = nullptr;
+    for (const auto& s : table1)
+      if (s.family == fam) s1 = &s;
+    for (const auto& s : table2)
+      if (s.family == fam) s2 = &s;
+    FamilyClaims fc;
+    fc.family = fam;
+    fc.scope = (s1 ? s1 : s2)->scope;
+    fc.claims = evaluate_claims(s1 ? &s1->table : nullptr, s2 ? &s2->table : nullptr, fc.scope, s1 ? &s1->rows : nullptr);
+    out.push_back(std::move(fc));
+  }
+  return out;
+}
+
+}  // namespace occnav

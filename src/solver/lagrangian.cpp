@@ -1,0 +1,293 @@
+// Augmented Lagrangian of one branch, eq. (ALM): value, gradient, Gauss-Newton Hessian blocks,
+// feasibility and multiplier updates. One templated pass serves value-only and derivative calls so
+// the two can never disagree.
+#include "occnav/solver/lagrangian.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace occnav::solver {
+
+void BranchDuals::set_zero() {
+  for (auto& v : kin) v.setZero();
+  for (auto& row : circle) row.fill(0.0);
+  for (auto& v : input) v.setZero();
+  for (auto& v : cons) v.setZero();
+  penalty_scale = 1.0;
+}
+
+StageVec consensus_mask(const ProblemSpec& p) {
+  StageVec m = StageVec::Ones();
+  if (!p.consensus_on_inputs) m.head<kNu>().setZero();
+  return m;
+}
+
+namespace {
+
+using Jac3 = Eigen::Matrix<double, kNs, kNx>;
+
+// Input-limit row i of stage k (problem.hpp): g = a·(v_k, ω_k) + a_prev·v_{k−1} + b.
+struct LinearRow {
+  Eigen::Vector2d a;
+  double a_prev;
+  double b;
+};
+inline int input_rows(const ProblemSpec& p) { return p.limits.a_max > 0.0 ? 6 : 4; }
+inline LinearRow input_row(const ProblemSpec& p, int i) {
+  const InputLimits& l = p.limits;
+  const double da = l.a_max * p.dt;
+  switch (i) {
+    case 0: return {{1.0, 0.0}, 0.0, -l.v_max};             // v − v_max
+    case 1: return {{-1.0, 0.0}, 0.0, l.v_min};             // v_min − v
+    case 2: return {{-l.kappa_max, 1.0}, 0.0, 0.0};         // ω − κ·v
+    case 3: return {{-l.kappa_max, -1.0}, 0.0, 0.0};        // −ω − κ·v
+    case 4: return {{1.0, 0.0}, -1.0, -da};                 // Δv − a·Δt
+    default: return {{-1.0, 0.0}, 1.0, -da};                // −Δv − a·Δt
+  }
+}
+
+// H_kin of stage k, eq. (Hkin): h = s(k+1) − f(s(k), u(k), Δt), with Jacobians w.r.t. stage k
+// (jk) and w.r.t. stage k−1 (jp, state columns only).
+inline State kin_residual(const State& sk, const StageVec& xk, double dt, Jac3* jk, Jac3* jp) {
+  const double c = std::cos(sk(2)), s = std::sin(sk(2));
+  const double v = xk(kIv), w = xk(kIw);
+  const State h(xk(kIpx) - sk(0) - v * dt * c, xk(kIpy) - sk(1) - v * dt * s, xk(kItheta) - sk(2) - w * dt);
+  if (jk) {
+    jk->setZero();
+    (*jk)(0, kIv) = -dt * c;
+    (*jk)(1, kIv) = -dt * s;
+    (*jk)(2, kIw) = -dt;
+    (*jk)(0, kIpx) = 1.0;
+    (*jk)(1, kIpy) = 1.0;
+    (*jk)(2, kItheta) = 1.0;
+  }
+  if (jp) {
+    jp->setZero();
+    (*jp)(0, kIpx) = -1.0;
+    (*jp)(0, kItheta) = v * dt * s;
+    (*jp)(1, kIpy) = -1.0;
+    (*jp)(1, kItheta) = -v * dt * c;
+    (*jp)(2, kItheta) = -1.0;
+  }
+  return h;
+}
+
+// kDerivs: also the gradient; kHess (only with kDerivs): also the Gauss-Newton Hessian blocks.
+// The gradient is computed by the same operations with or without kHess.
+template <bool kDerivs, bool kHess = kDerivs>
+double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDuals& du, const ConsensusTerm& cons,
+                PenaltyRule rule, StageVec* grad, StageMat* d, StageMat* e) {
+  const int n = p.horizon;
+  const double dt = p.dt;
+  const BranchSpec& br = p.branches[z];
+  const CostWeights& w = p.weights;
+  const double c_acc = w.w_acc / (dt * dt);
+  const double rho_kin = du.penalty_scale * p.penalties.rho_kin;
+  const int n_in = input_rows(p);
+  if constexpr (kDerivs) {
+    for (int k = 0; k < n; ++k) {
+      grad[k].setZero();
+      if constexpr (kHess) {
+        d[k].setZero();
+        e[k].setZero();
+      }
+    }
+  }
+  double L = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const StageVec& xk = x[k];
+    const bool has_prev = k > 0;
+    const Input u_before = has_prev ? input_of(x[k - 1]) : p.u_prev;  // u(k−1)
+    const State s_k = has_prev ? state_of(x[k - 1]) : p.s0;           // s(k)
+
+    // C_vel of eq. (cost): w_vel·(v_k − v_ref)²
+    const double ev = xk(kIv) - p.v_ref;
+    L += w.w_vel * ev * ev;
+    if constexpr (kDerivs) {
+      grad[k](kIv) += 2.0 * w.w_vel * ev;
+      if constexpr (kHess) d[k](kIv, kIv) += 2.0 * w.w_vel;
+    }
+
+    // C_acc of eq. (cost): w_acc·((u_k − u_{k−1})/Δt)², both components
+    for (int i = 0; i < kNu; ++i) {
+      const double du_i = xk(i) - u_before(i);
+      L += c_acc * du_i * du_i;
+      if constexpr (kDerivs) {
+        grad[k](i) += 2.0 * c_acc * du_i;
+        if constexpr (kHess) d[k](i, i) += 2.0 * c_acc;
+        if (has_prev) {
+          grad[k - 1](i) -= 2.0 * c_acc * du_i;
+          if constexpr (kHess) {
+            d[k - 1](i, i) += 2.0 * c_acc;
+            e[k](i, i) -= 2.0 * c_acc;
+          }
+        }
+      }
+    }
+
+    // H_kin, eq. (Hkin): λ_kinᵀh + ρ_kin‖h‖²
+    {
+      Jac3 jk, jp;
+      const State h = kin_residual(s_k, xk, dt, kDerivs ? &jk : nullptr, (kDerivs && has_prev) ? &jp : nullptr);
+      L += du.kin[k].dot(h) + rho_kin * h.squaredNorm();
+      if constexpr (kDerivs) {
+        const State m = du.kin[k] + 2.0 * rho_kin * h;
+        grad[k].noalias() += jk.transpose() * m;
+        if constexpr (kHess) d[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jk);
+        if (has_prev) {
+          grad[k - 1].noalias() += jp.transpose() * m;
+          if constexpr (kHess) {
+            d[k - 1].noalias() += (2.0 * rho_kin) * (jp.transpose() * jp);
+            e[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jp);
+          }
+        }
+      }
+    }
+
+    // Circles at s(k+1), eqs. (Gobs), (Grisk): g = r(k+1)² − ‖p − c(k+1)‖²
+    {
+      const Eigen::Vector2d pk = xk.segment<2>(kIpx);
+      for (int j = 0; j < br.n_circles(); ++j) {
+        const MovingCircle& ci = br.circles[j];
+        const double lam = du.circle[k][j];
+        const Eigen::Vector2d dp = pk - ci.centre_at(k + 1, dt);
+        const double rk = ci.radius_at(k + 1, dt);
+        const double g = rk * rk - dp.squaredNorm();
+        if (g <= 0.0 && lam == 0.0) continue;  // inactive and no multiplier: contributes nothing
+        const double rho = du.penalty_scale * (j < br.n_obstacles ? p.penalties.rho_obs : p.penalties.rho_risk);
+        const bool active = g > 0.0 || (rule == PenaltyRule::kActiveOrDual && lam > 0.0);
+        L += lam * g + (active ? rho * g * g : 0.0);
+        if constexpr (kDerivs) {
+          const Eigen::Vector2d dg = -2.0 * dp;  // ∇_p g
+          const double m = lam + (active ? 2.0 * rho * g : 0.0);
+          grad[k].segment<2>(kIpx) += m * dg;
+          if (kHess && active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
+        }
+      }
+    }
+
+    // Input limits (problem.hpp rows), linear inequalities with squared penalties
+    {
+      const double rho = du.penalty_scale * p.penalties.rho_input;
+      for (int i = 0; i < n_in; ++i) {
+        const LinearRow r = input_row(p, i);
+        const double lam = du.input[k](i);
+        const double g = r.a.dot(xk.head<2>()) + r.a_prev * u_before(0) + r.b;
+        if (g <= 0.0 && lam == 0.0) continue;
+        const bool active = g > 0.0 || (rule == PenaltyRule::kActiveOrDual && lam > 0.0);
+        L += lam * g + (active ? rho * g * g : 0.0);
+        if constexpr (kDerivs) {
+          const double m = lam + (active ? 2.0 * rho * g : 0.0);
+          grad[k].head<2>() += m * r.a;
+          if (has_prev) grad[k - 1](kIv) += m * r.a_prev;
+          if (kHess && active) {
+            d[k].topLeftCorner<2, 2>().noalias() += (2.0 * rho) * (r.a * r.a.transpose());
+            if (has_prev && r.a_prev != 0.0) {
+              d[k - 1](kIv, kIv) += 2.0 * rho * r.a_prev * r.a_prev;
+              e[k].block<2, 1>(0, kIv) += (2.0 * rho * r.a_prev) * r.a;
+            }
+          }
+        }
+      }
+    }
+
+    // Consensus, eq. (consensus_) with the proximal term of eq. (ALM)
+    if (k < cons.n_steps) {
+      const StageVec diff = cons.mask.cwiseProduct(xk - cons.target[k]);
+      L += du.cons[k].cwiseProduct(cons.mask).dot(diff) + cons.rho * diff.squaredNorm();
+      if constexpr (kDerivs) {
+        grad[k] += cons.mask.cwiseProduct(du.cons[k] + 2.0 * cons.rho * diff);
+        if constexpr (kHess) d[k].diagonal() += (2.0 * cons.rho) * cons.mask;
+      }
+    }
+  }
+
+  // C_guide of eq. (cost) at the terminal state s(N)
+  {
+    const Eigen::Vector2d dp = x[n - 1].segment<2>(kIpx) - br.guidance;
+    L += w.w_guide * dp.squaredNorm();
+    if constexpr (kDerivs) {
+      grad[n - 1].segment<2>(kIpx) += 2.0 * w.w_guide * dp;
+      if constexpr (kHess) {
+        d[n - 1](kIpx, kIpx) += 2.0 * w.w_guide;
+        d[n - 1](kIpy, kIpy) += 2.0 * w.w_guide;
+      }
+    }
+  }
+  return L;
+}
+
+}  // namespace
+
+double lagrangian(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
+                  const ConsensusTerm& cons, PenaltyRule rule) {
+  return evaluate<false>(p, branch, x, duals, cons, rule, nullptr, nullptr, nullptr);
+}
+
+double linearize(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
+                 const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad, StageMat* d, StageMat* e) {
+  return evaluate<true>(p, branch, x, duals, cons, rule, grad, d, e);
+}
+
+double gradient(const ProblemSpec& p, int branch, const StageVec* x, const BranchDuals& duals,
+                const ConsensusTerm& cons, PenaltyRule rule, StageVec* grad) {
+  return evaluate<true, false>(p, branch, x, duals, cons, rule, grad, nullptr, nullptr);
+}
+
+Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
+  Feasibility f;
+  const BranchSpec& br = p.branches[branch];
+  const int n_in = input_rows(p);
+  for (int k = 0; k < p.horizon; ++k) {
+    const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
+    const Input u_before = k > 0 ? input_of(x[k - 1]) : p.u_prev;
+    const State h = kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
+    f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
+    const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
+    for (int j = 0; j < br.n_circles(); ++j) {
+      const MovingCircle& ci = br.circles[j];
+      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt) - (pk - ci.centre_at(k + 1, p.dt)).norm());
+    }
+    for (int i = 0; i < n_in; ++i) {
+      const LinearRow r = input_row(p, i);
+      f.input = std::max(f.input, r.a.dot(x[k].head<2>()) + r.a_prev * u_before(0) + r.b);
+    }
+  }
+  // NaN-propagating: a non-finite point is never reported feasible.
+  if (!x[0].allFinite()) f.kin = std::numeric_limits<double>::infinity();
+  return f;
+}
+
+void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
+  const BranchSpec& br = p.branches[branch];
+  Penalties rho = p.penalties;
+  rho.rho_kin *= du.penalty_scale;
+  rho.rho_obs *= du.penalty_scale;
+  rho.rho_risk *= du.penalty_scale;
+  rho.rho_input *= du.penalty_scale;
+  const int n_in = input_rows(p);
+  for (int k = 0; k < p.horizon; ++k) {
+    const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
+    const Input u_before = k > 0 ? input_of(x[k - 1]) : p.u_prev;
+    // eq. (constrained3): λ_kin ← λ_kin + 2ρ_kin·H_kin
+    du.kin[k] += 2.0 * rho.rho_kin * kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
+    // eqs. (constrained1), (constrained2), with the max of the standard inequality update
+    const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
+    for (int j = 0; j < br.n_circles(); ++j) {
+      const MovingCircle& ci = br.circles[j];
+      const double rk = ci.radius_at(k + 1, p.dt);
+      const double g = rk * rk - (pk - ci.centre_at(k + 1, p.dt)).squaredNorm();
+      const double r = j < br.n_obstacles ? rho.rho_obs : rho.rho_risk;
+      du.circle[k][j] = std::max(0.0, du.circle[k][j] + 2.0 * r * g);
+    }
+    // Input limits, same rule
+    for (int i = 0; i < n_in; ++i) {
+      const LinearRow r = input_row(p, i);
+      const double g = r.a.dot(x[k].head<2>()) + r.a_prev * u_before(0) + r.b;
+      du.input[k](i) = std::max(0.0, du.input[k](i) + 2.0 * rho.rho_input * g);
+    }
+  }
+}
+
+}  // namespace occnav::solver
