@@ -38,8 +38,8 @@ void obstacles_in_range(const Observation& obs, double range, std::vector<int>& 
   });
 }
 
-void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
-                           double range, solver::BranchSpec& b) {
+solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate,
+                                         int room, double range, solver::BranchSpec& b) {
   // Every obstacle's cover circles within range, nearest surface first (ties keep `order`).
   struct Piece {
     Circle c;
@@ -65,8 +65,9 @@ void add_visible_obstacles(const Observation& obs, const std::vector<int>& order
     c.c0 = Eigen::Vector2d(pieces[i].c.c.x, pieces[i].c.c.y);
     c.vel = Eigen::Vector2d(pieces[i].vel.x, pieces[i].vel.y);
     c.r = pieces[i].c.r + inflate;
-    b.add_obstacle(c);
+    if (const solver::InputCheck added = b.add_obstacle(c); !added.ok()) return added;
   }
+  return {};
 }
 
 void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "occnav/core/rng.hpp"
 #include "occnav/planners/branch_common.hpp"
@@ -220,7 +219,7 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
   solver_.seed_rollout(seed_.data(), horizon_);
 }
 
-void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
+solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
   const double inflate = robot.bounding_radius() + safety_margin_;
   branch::set_measured_state(obs, v_ref_param_, problem_);
@@ -251,10 +250,16 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
     if (vobs > 0.0 && !regions_.empty()) compute_risk_regions(obs, regions_, vobs, risk_params_, branch_risk_[z]);
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
-    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, obstacle_range_, b);
-    for (const RiskCircle& rc : branch_risk_[z])
-      b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate, rc.r_start + inflate, rc.growth);
+    solver::InputCheck added =
+        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, obstacle_range_, b);
+    for (std::size_t i = 0; added.ok() && i < branch_risk_[z].size(); ++i) {
+      const RiskCircle& rc = branch_risk_[z][i];
+      added = b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate, rc.r_start + inflate,
+                         rc.growth);
+    }
+    if (!added.ok()) return added;
   }
+  return {};
 }
 
 int CmpcPlanner::pick_executed_branch() const {
@@ -288,7 +293,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   out.guidance_path = guidance_.path();
   out.guidance_point = guide.point;
 
-  build_problem(obs, guide);
+  const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
   // Bounded effort while recovering from a failed solve (the next solve starts from the braking plan).
   o.max_iterations = failures_ > 0 && recovery_iterations_ > 0 ? std::min(max_iterations_, recovery_iterations_)
@@ -297,21 +302,17 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
                            ? warm_start_shift_
                            : static_cast<int>(std::lround(obs.control_period / dt_));
 
-  const solver::SolveReport* rep = nullptr;
-  try {
-    rep = &solver_.solve(problem_);
-  } catch (const std::invalid_argument&) {
-    rep = nullptr;  // bad numbers in the problem (e.g. a non-finite obstacle): handled as a failure
-  }
-  if (rep == nullptr) {
+  // Bad numbers in the problem (e.g. a non-finite obstacle, a circle that did not fit): a failed
+  // step like any other, braked through, with the warm start dropped.
+  const solver::SolveReport* rep = built.ok() ? &solver_.solve(problem_) : nullptr;
+  if (rep == nullptr || rep->status == solver::SolveStatus::kBadInput) {
     solver_.reset();
     fallback_.apply(obs, out);
     note_outcome(false);
     return;
   }
   fill_plan(obs, *rep, out);
-  const bool usable = rep->finite && (rep->converged || rep->max_violation <= o.feasibility_tol);
-  if (!usable) {
+  if (!rep->usable(o.feasibility_tol)) {
     // Never warm-start from a failed iterate (an infeasible step can leave it far off): the next
     // solve starts from the braking plan applied now.
     fallback_.apply(obs, out);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 #include "occnav/core/rng.hpp"
@@ -306,7 +305,7 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
   }
 }
 
-void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
+solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const double inflate = obs.robot->bounding_radius() + safety_margin_;
   branch::set_measured_state(obs, v_ref_param_, problem_);
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
@@ -323,7 +322,9 @@ void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceRes
     spec = solver::BranchSpec{};
     spec.guidance = Eigen::Vector2d(target.x, target.y);
     spec.consensus_weight = branch_p_[b];  // z = Σ_b P(b)·x_b on the trunk
-    branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, obstacle_range_, spec);
+    solver::InputCheck added =
+        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, obstacle_range_, spec);
+    if (!added.ok()) return added;
     // Present hypotheses: static keep-out circles at every state, trunk included.
     for (int i = 0; i < n_hyp; ++i) {
       if (!((branch_mask_[b] >> i) & 1u)) continue;
@@ -331,9 +332,10 @@ void ControlTreePlanner::build_problem(const Observation& obs, const GuidanceRes
       solver::MovingCircle mc;
       mc.c0 = Eigen::Vector2d(c.c.x, c.c.y);
       mc.r = c.r + inflate;
-      spec.add_obstacle(mc);
+      if (!(added = spec.add_obstacle(mc)).ok()) return added;
     }
   }
+  return {};
 }
 
 void ControlTreePlanner::fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const {
@@ -364,18 +366,14 @@ void ControlTreePlanner::do_plan(const Observation& obs, Plan& out) {
   resolve_hypotheses(obs);
   select_hypotheses(obs);
 
-  build_problem(obs, guide);
+  const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
   o.warm_start_shift = warm_start_shift_ >= 0 ? warm_start_shift_
                                               : static_cast<int>(std::lround(obs.control_period / dt_));
 
-  const solver::SolveReport* rep = nullptr;
-  try {
-    rep = &solver_.solve(problem_);
-  } catch (const std::invalid_argument&) {
-    rep = nullptr;  // bad numbers in the problem: handled as a failure
-  }
-  if (rep == nullptr) {
+  // Bad numbers in the problem, or a circle that did not fit: braked through, warm start dropped.
+  const solver::SolveReport* rep = built.ok() ? &solver_.solve(problem_) : nullptr;
+  if (rep == nullptr || rep->status == solver::SolveStatus::kBadInput) {
     solver_.reset();
     fallback_.apply(obs, out);
     return;

@@ -60,6 +60,7 @@ const char* to_string(SolveStatus s) {
     case SolveStatus::kStopped: return "stopped";
     case SolveStatus::kMaxIterations: return "max_iterations";
     case SolveStatus::kNonFinite: return "non_finite";
+    case SolveStatus::kBadInput: return "bad_input";
   }
   return "?";
 }
@@ -200,14 +201,18 @@ State ConsensusSolver::state(int branch, int k) const {
   return k == 0 ? ws_->problem.s0 : state_of(ws_->branch[branch].x[k - 1]);
 }
 Input ConsensusSolver::input(int branch, int k) const { return input_of(ws_->branch[branch].x[k]); }
-State ConsensusSolver::consensus_state(int k) const {
-  return k == 0 ? ws_->problem.s0 : state_of(ws_->target[k - 1]);
-}
 
 const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
-  problem.validate();
-  const auto t_start = std::chrono::steady_clock::now();
   Workspace& w = *ws_;
+  if (const InputCheck check = problem.validate(); !check.ok()) {
+    // Refused: nothing else changes (warm start, last problem, call count).
+    w.report = SolveReport{};
+    w.report.status = SolveStatus::kBadInput;
+    w.report.call_index = w.calls;
+    w.report.input = check;
+    return w.report;
+  }
+  const auto t_start = std::chrono::steady_clock::now();
   w.problem = problem;
   const ProblemSpec& p = w.problem;
   const SolverOptions& o = options_;

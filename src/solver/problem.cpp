@@ -1,68 +1,166 @@
-// Set-up validation of the branch-MPC problem data.
+// Set-up validation of the branch-MPC problem data, reported as an InputCheck (never thrown).
 #include "occnav/solver/problem.hpp"
 
-#include <stdexcept>
+#include <initializer_list>
+#include <sstream>
 #include <string>
 
 namespace occnav::solver {
 
 namespace {
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("solver::ProblemSpec: " + what); }
-bool finite2(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+using Kind = InputCheck::Kind;
+
+InputCheck issue(Kind kind, const char* field, double value, const char* requirement, int branch = -1,
+                 int circle = -1, int component = -1) {
+  InputCheck c;
+  c.kind = kind;
+  c.field = field;
+  c.branch = branch;
+  c.circle = circle;
+  c.component = component;
+  c.value = value;
+  c.requirement = requirement;
+  return c;
+}
+
+// `ok` is the acceptance test of the field; a rejected value is kNonFinite when it is NaN or ±inf,
+// kOutOfRange otherwise.
+InputCheck require(bool ok, const char* field, double value, const char* requirement, int branch = -1,
+                   int circle = -1, int component = -1) {
+  if (ok) return {};
+  return issue(std::isfinite(value) ? Kind::kOutOfRange : Kind::kNonFinite, field, value, requirement, branch,
+               circle, component);
+}
+
+// Every component of `v` finite.
+template <class Vec>
+InputCheck require_finite(const Vec& v, const char* field, int branch = -1, int circle = -1) {
+  for (int i = 0; i < static_cast<int>(v.size()); ++i)
+    if (!std::isfinite(v(i))) return issue(Kind::kNonFinite, field, v(i), "must be finite", branch, circle, i);
+  return {};
+}
+
+InputCheck full(const BranchSpec& b) {
+  return issue(Kind::kCapacityExceeded, "circles", b.n_circles(), "full: at most kMaxCirclesPerStep circles per branch");
+}
+
 }  // namespace
 
-void BranchSpec::add_obstacle(const MovingCircle& c) {
-  if (n_risk > 0) throw std::invalid_argument("solver::BranchSpec: add obstacles before risk circles");
-  if (n_circles() >= kMaxCirclesPerStep)
-    throw std::invalid_argument("solver::BranchSpec: more than kMaxCirclesPerStep = " +
-                                std::to_string(kMaxCirclesPerStep) + " circles");
-  circles[n_obstacles++] = c;
+const char* to_string(InputCheck::Kind k) {
+  switch (k) {
+    case Kind::kOk: return "ok";
+    case Kind::kNonFinite: return "non_finite";
+    case Kind::kOutOfRange: return "out_of_range";
+    case Kind::kCapacityExceeded: return "capacity_exceeded";
+    case Kind::kOutOfOrder: return "out_of_order";
+  }
+  return "?";
 }
 
-void BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius) {
-  if (n_circles() >= kMaxCirclesPerStep)
-    throw std::invalid_argument("solver::BranchSpec: more than kMaxCirclesPerStep = " +
-                                std::to_string(kMaxCirclesPerStep) + " circles");
-  MovingCircle c;
+std::string InputCheck::path() const {
+  // Appended piece by piece (GCC 12 warns falsely on "[" + std::to_string(...)).
+  std::string s;
+  if (branch >= 0) s.append("branches[").append(std::to_string(branch)).append("].");
+  if (circle >= 0) s.append("circles[").append(std::to_string(circle)).append("].");
+  s.append(field);
+  if (component >= 0) s.append("[").append(std::to_string(component)).append("]");
+  return s;
+}
+
+std::string InputCheck::describe() const {
+  if (ok()) return "solver: ok";
+  std::ostringstream out;
+  out.precision(17);
+  out << "solver: " << path() << " = " << value << ": " << requirement << " (" << to_string(kind) << ")";
+  return out.str();
+}
+
+InputCheck BranchSpec::add_obstacle(const MovingCircle& c) {
+  if (n_risk > 0)
+    return issue(Kind::kOutOfOrder, "n_risk", n_risk, "add obstacles before risk circles (n_risk must be 0)");
+  if (n_circles() >= kMaxCirclesPerStep) return full(*this);
+  circles[n_obstacles++] = c;
+  return {};
+}
+
+InputCheck BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius) {
+  return add_risk(centre, radius, 0.0, 0.0);
+}
+
+InputCheck BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth) {
+  if (n_circles() >= kMaxCirclesPerStep) return full(*this);
+  MovingCircle& c = circles[n_obstacles + n_risk++];
+  c = MovingCircle{};
   c.c0 = centre;
   c.r = radius;
-  circles[n_obstacles + n_risk++] = c;
-}
-
-void BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth) {
-  add_risk(centre, radius);
-  MovingCircle& c = circles[n_obstacles + n_risk - 1];
   c.r_start = r_start;
   c.growth = growth;
+  return {};
 }
 
-void ProblemSpec::validate() const {
-  if (!(horizon >= 1 && horizon <= kMaxHorizon)) fail("horizon = " + std::to_string(horizon) + " outside [1, " + std::to_string(kMaxHorizon) + "]");
-  if (!(std::isfinite(dt) && dt > 0.0)) fail("dt = " + std::to_string(dt) + " must be > 0 s");
-  if (!(n_consensus >= 0 && n_consensus <= horizon)) fail("n_consensus = " + std::to_string(n_consensus) + " outside [0, horizon]");
-  if (!(n_branches >= 1 && n_branches <= kMaxBranches)) fail("n_branches = " + std::to_string(n_branches) + " outside [1, " + std::to_string(kMaxBranches) + "]");
-  if (!(s0.allFinite() && u_prev.allFinite())) fail("s0 or u_prev not finite");
-  if (!(std::isfinite(v_ref))) fail("v_ref not finite");
-  if (!(weights.w_acc >= 0 && weights.w_vel >= 0 && weights.w_guide >= 0)) fail("cost weights must be ≥ 0");
-  if (!(penalties.rho_kin > 0 && penalties.rho_obs > 0 && penalties.rho_risk > 0 && penalties.rho_input > 0)) fail("penalties ρ must be > 0");
-  if (!(limits.v_min >= 0.0 && limits.v_max > limits.v_min)) fail("input limits need 0 ≤ v_min < v_max (|ω| ≤ κ_max·v is linear only for v ≥ 0)");
-  if (!(limits.kappa_max > 0.0 && std::isfinite(limits.kappa_max))) fail("kappa_max must be > 0");
-  if (!(limits.a_max >= 0.0 && std::isfinite(limits.a_max))) fail("a_max must be ≥ 0 (0 disables it)");
+InputCheck ProblemSpec::validate() const {
+  // Accepts exactly the data the solver can use; the checks run in declaration order and the first
+  // failure is returned.
+  const auto first = [](std::initializer_list<InputCheck> checks) {
+    for (const InputCheck& c : checks)
+      if (!c.ok()) return c;
+    return InputCheck{};
+  };
+  InputCheck c;
+  if (!(horizon >= 1)) return issue(Kind::kOutOfRange, "horizon", horizon, "must be >= 1 step");
+  if (!(horizon <= kMaxHorizon)) return issue(Kind::kCapacityExceeded, "horizon", horizon, "must be <= kMaxHorizon");
+  if (!(c = require(std::isfinite(dt) && dt > 0.0, "dt", dt, "must be finite and > 0 s")).ok()) return c;
+  if (!(n_consensus >= 0 && n_consensus <= horizon))
+    return issue(Kind::kOutOfRange, "n_consensus", n_consensus, "must be in [0, horizon]");
+  if (!(n_branches >= 1)) return issue(Kind::kOutOfRange, "n_branches", n_branches, "must be >= 1");
+  if (!(n_branches <= kMaxBranches))
+    return issue(Kind::kCapacityExceeded, "n_branches", n_branches, "must be <= kMaxBranches");
+  c = first({require_finite(s0, "s0"), require_finite(u_prev, "u_prev"),
+             require(std::isfinite(v_ref), "v_ref", v_ref, "must be finite"),
+             require(weights.w_acc >= 0, "weights.w_acc", weights.w_acc, "must be >= 0"),
+             require(weights.w_vel >= 0, "weights.w_vel", weights.w_vel, "must be >= 0"),
+             require(weights.w_guide >= 0, "weights.w_guide", weights.w_guide, "must be >= 0"),
+             require(penalties.rho_kin > 0, "penalties.rho_kin", penalties.rho_kin, "must be > 0"),
+             require(penalties.rho_obs > 0, "penalties.rho_obs", penalties.rho_obs, "must be > 0"),
+             require(penalties.rho_risk > 0, "penalties.rho_risk", penalties.rho_risk, "must be > 0"),
+             require(penalties.rho_input > 0, "penalties.rho_input", penalties.rho_input, "must be > 0"),
+             // |ω| ≤ κ_max·v is linear only for v ≥ 0
+             require(limits.v_min >= 0.0, "limits.v_min", limits.v_min, "must be >= 0 m/s"),
+             require(limits.v_max > limits.v_min, "limits.v_max", limits.v_max, "must be > limits.v_min"),
+             require(limits.kappa_max > 0.0 && std::isfinite(limits.kappa_max), "limits.kappa_max", limits.kappa_max,
+                     "must be finite and > 0 1/m"),
+             require(limits.a_max >= 0.0 && std::isfinite(limits.a_max), "limits.a_max", limits.a_max,
+                     "must be finite and >= 0 m/s^2 (0 disables it)")});
+  if (!c.ok()) return c;
   double weight_sum = 0.0;
   for (int z = 0; z < n_branches; ++z) {
     const BranchSpec& b = branches[z];
-    const auto name = [z] { return "branch " + std::to_string(z) + ": "; };  // built only on failure
-    if (!(b.n_obstacles >= 0 && b.n_risk >= 0 && b.n_circles() <= kMaxCirclesPerStep)) fail(name() + "circle counts out of range");
-    for (int j = 0; j < b.n_circles(); ++j)
-      if (!(finite2(b.circles[j].c0) && finite2(b.circles[j].vel) && std::isfinite(b.circles[j].r) &&
-            b.circles[j].r >= 0.0 && std::isfinite(b.circles[j].r_start) && b.circles[j].r_start >= 0.0 &&
-            std::isfinite(b.circles[j].growth) && b.circles[j].growth >= 0.0))
-        fail(name() + "circle " + std::to_string(j) + " not finite or negative radius or growth");
-    if (!(finite2(b.guidance))) fail(name() + "guidance point not finite");
-    if (!(std::isfinite(b.consensus_weight) && b.consensus_weight >= 0.0)) fail(name() + "consensus_weight must be ≥ 0");
+    if (!(b.n_obstacles >= 0)) return issue(Kind::kOutOfRange, "n_obstacles", b.n_obstacles, "must be >= 0", z);
+    if (!(b.n_risk >= 0)) return issue(Kind::kOutOfRange, "n_risk", b.n_risk, "must be >= 0", z);
+    const long long n_circles = static_cast<long long>(b.n_obstacles) + b.n_risk;  // no int overflow
+    if (!(n_circles <= kMaxCirclesPerStep))
+      return issue(Kind::kCapacityExceeded, "n_obstacles + n_risk", static_cast<double>(n_circles),
+                   "must be <= kMaxCirclesPerStep", z);
+    for (int j = 0; j < b.n_circles(); ++j) {
+      const MovingCircle& m = b.circles[j];
+      c = first({require_finite(m.c0, "c0", z, j), require_finite(m.vel, "vel", z, j),
+                 require(std::isfinite(m.r) && m.r >= 0.0, "r", m.r, "must be finite and >= 0 m", z, j),
+                 require(std::isfinite(m.r_start) && m.r_start >= 0.0, "r_start", m.r_start,
+                         "must be finite and >= 0 m", z, j),
+                 require(std::isfinite(m.growth) && m.growth >= 0.0, "growth", m.growth,
+                         "must be finite and >= 0 m/s", z, j)});
+      if (!c.ok()) return c;
+    }
+    c = first({require_finite(b.guidance, "guidance", z),
+               require(std::isfinite(b.consensus_weight) && b.consensus_weight >= 0.0, "consensus_weight",
+                       b.consensus_weight, "must be finite and >= 0", z)});
+    if (!c.ok()) return c;
     weight_sum += b.consensus_weight;
   }
-  if (!(weight_sum > 0.0)) fail("consensus weights sum to 0");
+  if (!(weight_sum > 0.0))
+    return issue(Kind::kOutOfRange, "branches[*].consensus_weight", weight_sum, "must not all be 0 (their sum is this)");
+  return {};
 }
 
 }  // namespace occnav::solver

@@ -24,7 +24,7 @@ using solver::StageVec;
 // ---- set-up: rows, Jacobian and Hessian structure ----
 
 CmpcNlp::CmpcNlp(const solver::ProblemSpec& p) : p_(p) {
-  p_.validate();
+  if (const solver::InputCheck check = p_.validate(); !check.ok()) throw std::invalid_argument(check.describe());
   const int n = p_.horizon, nb = p_.n_branches;
   n_ = nb * n * kNx;
   use_consensus_ = nb >= 2 && p_.n_consensus > 0;

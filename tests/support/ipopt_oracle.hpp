@@ -50,7 +50,8 @@ class CmpcNlp {
                     // consensus: StageVec component
   };
 
-  // Validates `p` (std::invalid_argument on bad data, as ProblemSpec::validate).
+  // Validates `p`: std::invalid_argument with InputCheck::describe() on bad data (a test's
+  // set-up error; the solver itself reports the same check as SolveStatus::kBadInput).
   explicit CmpcNlp(const solver::ProblemSpec& p);
 
   const solver::ProblemSpec& problem() const { return p_; }

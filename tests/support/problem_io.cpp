@@ -65,19 +65,19 @@ std::vector<RecordedProblem> read_problems(std::istream& f, const std::string& n
         MovingCircle c;
         f >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
         if (word == "gcircle") f >> c.r_start >> c.growth;
-        if (j < n_obs) b.add_obstacle(c);
-        else b.add_risk(c.c0, c.r, c.r_start, c.growth);
+        demand_ok(j < n_obs ? b.add_obstacle(c) : b.add_risk(c.c0, c.r, c.r_start, c.growth),
+                  name + ": problem " + std::to_string(out.size()));
       }
     }
     if (!f) throw std::runtime_error(name + ": truncated");
-    try {
-      p.validate();
-    } catch (const std::exception& e) {
-      throw std::runtime_error(name + ": problem " + std::to_string(out.size()) + ": " + e.what());
-    }
+    demand_ok(p.validate(), name + ": problem " + std::to_string(out.size()));
     out.push_back(std::move(r));
   }
   return out;
+}
+
+void demand_ok(const InputCheck& check, const std::string& what) {
+  if (!check.ok()) throw std::runtime_error(what + ": " + check.describe());
 }
 
 std::vector<RecordedProblem> read_problems_file(const std::string& path) {

@@ -29,4 +29,8 @@ void write_problems(std::ostream& out, const std::vector<RecordedProblem>& probl
 std::vector<RecordedProblem> read_problems(std::istream& in, const std::string& name);
 std::vector<RecordedProblem> read_problems_file(const std::string& path);
 
+// Set-up of hand-built test and benchmark problems: throws std::runtime_error with
+// check.describe() (prefixed by `what`) when `check` is not ok.
+void demand_ok(const InputCheck& check, const std::string& what = "test problem");
+
 }  // namespace occnav::solver

@@ -32,8 +32,8 @@ void obstacles_in_range(const Observation& obs, double range, std::vector<int>& 
 // Appends the cover circles (box_cover, occlusion.hpp) of the obstacles of `order` to `b` as keep-out circles
 // moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), radius
 // + `inflate`; of an elongated box only the circles within `range` of the robot; nearest surface
-// first, at most `room` circles.
-void add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
+// first, at most `room` circles. Returns the first failed BranchSpec::add_obstacle (ok() when all fit).
+solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
                            double range, solver::BranchSpec& b);
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and

@@ -59,7 +59,8 @@ class CmpcPlanner final : public Planner {
   void do_reset(std::uint64_t seed) override;
 
  private:
-  void build_problem(const Observation& obs, const GuidanceResult& guide);
+  // Fills problem_; the first circle that did not fit, if any (then problem_ is not to be solved).
+  solver::InputCheck build_problem(const Observation& obs, const GuidanceResult& guide);
   int pick_executed_branch() const;
   // Recovery bookkeeping after a solve: ok = the plan was usable, held = it keeps the robot at rest.
   void note_outcome(bool ok, bool held = false);

@@ -122,7 +122,8 @@ class ControlTreePlanner final : public Planner {
   void resolve_hypotheses(const Observation& obs);
   void select_hypotheses(const Observation& obs);
   HiddenObstacleHypothesis place_hypothesis(const Observation& obs, const OccludedRegion& r) const;
-  void build_problem(const Observation& obs, const GuidanceResult& guide);
+  // Fills problem_; the first circle that did not fit, if any (then problem_ is not to be solved).
+  solver::InputCheck build_problem(const Observation& obs, const GuidanceResult& guide);
   void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
 
   // Resolved parameters.

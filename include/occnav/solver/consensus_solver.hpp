@@ -28,10 +28,11 @@
 //   p.n_branches = 3;
 //   for (int z = 0; z < 3; ++z) {
 //     p.branches[z].guidance = {gx, gy};
-//     p.branches[z].add_obstacle({c0, vel, r_obs + r_robot});
-//     p.branches[z].add_risk(centre, r_risk);             // per branch configuration
+//     InputCheck c = p.branches[z].add_obstacle({c0, vel, r_obs + r_robot});
+//     if (c.ok()) c = p.branches[z].add_risk(centre, r_risk);  // per branch configuration
 //   }
 //   const solver::SolveReport& rep = solver.solve(p);      // warm-starts from the previous call
+//   if (rep.status == solver::SolveStatus::kBadInput) log(rep.input.describe());
 //   if (rep.usable()) apply(solver.input(/*branch*/ 0, /*k*/ 0));
 //
 // Between control steps call solve() again with the new measured state: the previous solution,
@@ -151,6 +152,8 @@ enum class SolveStatus {
   kStopped,        // control-tree stall exit without feasibility
   kMaxIterations,  // iteration budget spent (the iterate is returned anyway)
   kNonFinite,      // NaN/Inf appeared; the iterate is unusable and the warm start is dropped
+  kBadInput,       // the problem failed ProblemSpec::validate (SolveReport::input says where);
+                   // nothing was solved and the solver's state is unchanged
 };
 const char* to_string(SolveStatus s);
 
@@ -179,9 +182,12 @@ struct SolveReport {
   int call_index = 0;           // 0-based index of this solve() call
   int n_branches = 0;
   std::array<BranchReport, kMaxBranches> branches{};
+  InputCheck input;             // the validation of the problem (not ok() with kBadInput)
 
-  // Finite, and either converged or at least feasible to SolverOptions::feasibility_tol.
-  bool usable(double feasibility_tol) const { return finite && (converged || max_violation <= feasibility_tol); }
+  // Solved, finite, and either converged or at least feasible to SolverOptions::feasibility_tol.
+  bool usable(double feasibility_tol) const {
+    return status != SolveStatus::kBadInput && finite && (converged || max_violation <= feasibility_tol);
+  }
   bool usable() const { return finite && converged; }
 };
 
@@ -194,8 +200,9 @@ class ConsensusSolver {
   ConsensusSolver(ConsensusSolver&&) noexcept;
   ConsensusSolver& operator=(ConsensusSolver&&) noexcept;
 
-  // Solves `p` (validated first: throws std::invalid_argument on bad data). The returned reference
-  // stays valid until the next call. Warm-starts when the previous solve had the same horizon and
+  // Solves `p`. It is validated first: bad data give status kBadInput with SolveReport::input
+  // naming the field, and leave the warm start, the last problem and the call count as they were
+  // (never an exception). The returned reference stays valid until the next call. Warm-starts when the previous solve had the same horizon and
   // branch count and was finite; circle multipliers are kept only where a branch's circle count is
   // unchanged (keep circle slots stable between calls to benefit).
   const SolveReport& solve(const ProblemSpec& p);
@@ -219,7 +226,6 @@ class ConsensusSolver {
   Input input(int branch, int k) const;        // u(k), k = 0 … N−1
   const StageVec* stages(int branch) const;    // x_0 … x_{N−1}
   const BranchDuals& duals(int branch) const;
-  State consensus_state(int k) const;          // x̃ state part, k = 1 … N_c (s(0) for k = 0)
 
  private:
   struct Workspace;

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace occnav::solver {
 
@@ -45,6 +46,31 @@ inline constexpr int kIv = 0, kIw = 1, kIpx = 2, kIpy = 3, kItheta = 4;
 inline State unicycle_step(const State& s, const Input& u, double dt) {
   return State(s(0) + u(0) * dt * std::cos(s(2)), s(1) + u(0) * dt * std::sin(s(2)), s(2) + u(1) * dt);
 }
+
+// What is wrong with a problem's data, or nothing (ok()): the answer of ProblemSpec::validate and
+// of BranchSpec's add_* methods. Plain values (no heap): the text is built only by describe().
+// The field is named by its path in ProblemSpec, e.g. "branches[1].circles[3].r" or "s0[2]".
+struct [[nodiscard]] InputCheck {
+  enum class Kind {
+    kOk,
+    kNonFinite,         // NaN or ±inf where a finite number is needed
+    kOutOfRange,        // finite, but outside the field's range
+    kCapacityExceeded,  // more branches, steps or circles than the workspace holds (capacities above)
+    kOutOfOrder,        // an obstacle added after a risk circle
+  };
+  Kind kind = Kind::kOk;
+  const char* field = "";        // member name in its owner (ProblemSpec, BranchSpec or MovingCircle)
+  int branch = -1;               // index into ProblemSpec::branches, −1: not a branch's field
+  int circle = -1;               // index into BranchSpec::circles, −1: not a circle's field
+  int component = -1;            // vector component, −1: a scalar field (or the whole vector)
+  double value = 0.0;            // the offending value
+  const char* requirement = "";  // what the field must satisfy
+
+  bool ok() const { return kind == Kind::kOk; }
+  std::string path() const;      // "branches[1].circles[3].r"
+  std::string describe() const;  // "solver: branches[1].circles[3].r = -0.5: must be finite and >= 0 m"
+};
+const char* to_string(InputCheck::Kind k);
 
 // A keep-out circle moving at constant velocity: centre at step j is c(j) = c0 + vel·j·Δt, where
 // j = 0 is the measured state s(0). Used for eq. (Gobs) (visible obstacles, with their predicted
@@ -81,14 +107,15 @@ struct BranchSpec {
   double consensus_weight = 1.0;
 
   int n_circles() const { return n_obstacles + n_risk; }
-  // Appends a visible obstacle. Obstacles must be added before risk circles. Throws
-  // std::invalid_argument when full or called after add_risk.
-  void add_obstacle(const MovingCircle& c);
-  // Appends a static risk circle (eq. (Grisk)). Throws std::invalid_argument when full.
-  void add_risk(const Eigen::Vector2d& centre, double radius);
+  // Appends a visible obstacle. Obstacles must be added before risk circles. Returns
+  // kOutOfOrder (field n_risk) when called after add_risk, kCapacityExceeded (field circles) when
+  // full; the branch is then unchanged.
+  InputCheck add_obstacle(const MovingCircle& c);
+  // Appends a static risk circle (eq. (Grisk)). kCapacityExceeded when full (branch unchanged).
+  InputCheck add_risk(const Eigen::Vector2d& centre, double radius);
   // Appends a static risk circle whose radius grows from r_start at `growth` m/s up to `radius`
-  // (MovingCircle::radius_at). Throws std::invalid_argument when full.
-  void add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth);
+  // (MovingCircle::radius_at). kCapacityExceeded when full (branch unchanged).
+  InputCheck add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth);
 };
 
 // Weights of eq. (cost). Exact form used (k = 0 … N−1, u(−1) = ProblemSpec::u_prev):
@@ -152,9 +179,10 @@ struct ProblemSpec {
   std::array<BranchSpec, kMaxBranches> branches{};
   int n_branches = 1;  // 1 … kMaxBranches
 
-  // Throws std::invalid_argument naming the offending field when the data are out of range or
-  // not finite (bad set-up is an exception; solver outcomes are data, see SolveReport).
-  void validate() const;
+  // The first field that is out of range or not finite, in declaration order (ok() when none).
+  // Bad data are an outcome like any other: ConsensusSolver::solve reports them as
+  // SolveStatus::kBadInput with this check, it never throws.
+  InputCheck validate() const;
 };
 
 }  // namespace occnav::solver

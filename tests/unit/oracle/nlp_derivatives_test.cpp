@@ -3,6 +3,7 @@
 // Hessian (the unicycle's cos/sin curvature and the circles' −2I included). Also the triplet
 // structure Ipopt relies on: lower triangle, no duplicates, and rows/bounds as documented.
 #include "support/ipopt_oracle.hpp"
+#include "support/problem_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,11 +33,11 @@ solver::ProblemSpec small_problem() {
   for (int z = 0; z < 2; ++z) {
     solver::BranchSpec& b = p.branches[z];
     b.guidance = {3.5, 0.4 * z};
-    b.add_obstacle({{2.0, 0.5}, {0.0, -0.6}, 0.9});
-    b.add_obstacle({{1.5, -1.4}, {0.0, 0.0}, 0.7});
+    solver::demand_ok(b.add_obstacle({{2.0, 0.5}, {0.0, -0.6}, 0.9}));
+    solver::demand_ok(b.add_obstacle({{1.5, -1.4}, {0.0, 0.0}, 0.7}));
     if (z == 1) {
-      b.add_risk({2.5, 1.2}, 0.8);
-      b.add_risk({1.0, 1.0}, 0.5);
+      solver::demand_ok(b.add_risk({2.5, 1.2}, 0.8));
+      solver::demand_ok(b.add_risk({1.0, 1.0}, 0.5));
     }
     b.consensus_weight = z == 0 ? 0.3 : 0.7;
   }

@@ -100,7 +100,7 @@ TEST(OracleAgreement, StraightRunFromRest) {
 
 TEST(OracleAgreement, OneObstacleDetour) {
   solver::ProblemSpec p = base_problem();
-  p.branches[0].add_obstacle({{5.0, 0.8}, {0.0, 0.0}, 1.0});  // the straight line cuts 0.2 m into it
+  ASSERT_TRUE(p.branches[0].add_obstacle({{5.0, 0.8}, {0.0, 0.0}, 1.0}).ok());  // the straight line cuts 0.2 m into it
   const Both b = solve_both(p);
   expect_agreement(b, "detour");
   EXPECT_GT(b.ipopt_q.objective, 1e-3);  // a real detour, not the straight run
@@ -111,7 +111,7 @@ TEST(OracleAgreement, OneObstacleDetour) {
 // 0.09 (> feasibility_tol) and a trajectory 2.2 m from Ipopt's (measured). Only Ipopt is checked.
 TEST(OracleAgreement, CentredObstacleOccnavDoesNotConvergeCold) {
   solver::ProblemSpec p = base_problem();
-  p.branches[0].add_obstacle({{5.0, 0.3}, {0.0, 0.0}, 1.0});
+  ASSERT_TRUE(p.branches[0].add_obstacle({{5.0, 0.3}, {0.0, 0.0}, 1.0}).ok());
   const Both b = solve_both(p);
   std::printf("[centred] ipopt %s J=%.4f | occnav %s J=%.4f viol %.3f max|dp| %.3f m\n", b.ipopt.status_text.c_str(),
               b.ipopt_q.objective, solver::to_string(b.report.status), b.occnav_q.objective, b.occnav_q.max_violation,
@@ -127,9 +127,9 @@ TEST(OracleAgreement, TwoBranchesWithConsensus) {
   for (int z = 0; z < 2; ++z) {
     p.branches[z].guidance = {10.8, 0.0};
     p.branches[z].consensus_weight = 0.5;
-    p.branches[z].add_obstacle({{8.0, -0.8}, {0.0, 0.0}, 1.0});  // both: cut 0.2 m into the line
+    ASSERT_TRUE(p.branches[z].add_obstacle({{8.0, -0.8}, {0.0, 0.0}, 1.0}).ok());  // both: cut 0.2 m into the line
   }
-  p.branches[1].add_risk({3.5, 0.85}, 1.0);  // cautious branch: a risk circle inside the consensus
+  ASSERT_TRUE(p.branches[1].add_risk({3.5, 0.85}, 1.0).ok());  // cautious branch: a risk circle inside the consensus
                                              // segment (first 8 steps ≈ 3.6 m), 0.15 m into the line
   const Both b = solve_both(p);
   expect_agreement(b, "2 branches");
@@ -138,7 +138,7 @@ TEST(OracleAgreement, TwoBranchesWithConsensus) {
 
 TEST(OracleAgreement, MovingObstacleCrossing) {
   solver::ProblemSpec p = base_problem();
-  p.branches[0].add_obstacle({{6.0, 3.0}, {0.0, -0.8}, 1.0});  // crosses the lane ahead
+  ASSERT_TRUE(p.branches[0].add_obstacle({{6.0, 3.0}, {0.0, -0.8}, 1.0}).ok());  // crosses the lane ahead
   expect_agreement(solve_both(p), "mover");
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "occnav/solver/consensus_solver.hpp"
+#include "support/problem_io.hpp"
 
 #include <cmath>
 
@@ -38,11 +39,11 @@ inline ProblemSpec three_branch(int circles_per_branch = 10, double x0 = 0.0) {
       c.c0 = {3.0 + 2.5 * j, side * (1.6 + 0.3 * (j % 3))};
       c.r = 0.9;
       if (j == 1) c.vel = {0.0, 0.3};
-      b.add_obstacle(c);
+      demand_ok(b.add_obstacle(c));
     }
     const double risk_r = z == 1 ? 0.5 : 0.9;  // branch 2 assumes the faster hidden obstacle
     for (int j = 0; j < n_risk; ++j)
-      b.add_risk({4.5 + 1.5 * j, (j % 2 == 0 ? 1.0 : -1.0) * 1.3}, risk_r);
+      demand_ok(b.add_risk({4.5 + 1.5 * j, (j % 2 == 0 ? 1.0 : -1.0) * 1.3}, risk_r));
   }
   return p;
 }

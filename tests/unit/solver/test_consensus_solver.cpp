@@ -1,5 +1,5 @@
 // The consensus ADMM solver on small crafted problems: known optimum, detours, consensus, input
-// limits, warm start, determinism across thread counts, fault injection, input validation.
+// limits, warm start, determinism across thread counts, fault injection (bad input: test_bad_input.cpp).
 #include "occnav/solver/consensus_solver.hpp"
 #include "solver_test_problems.hpp"
 
@@ -74,7 +74,7 @@ TEST(ConsensusSolver, StraightRunFindsTheClosedFormOptimum) {
 
 TEST(ConsensusSolver, CircleOnTheLineForcesADetour) {
   ProblemSpec p = testing::straight_run(10.8);
-  p.branches[0].add_obstacle({{5.0, 0.5}, {0.0, 0.0}, 1.0});
+  ASSERT_TRUE(p.branches[0].add_obstacle({{5.0, 0.5}, {0.0, 0.0}, 1.0}).ok());
   ConsensusSolver s;
   const SolveReport& r = s.solve(p);
   ASSERT_TRUE(r.converged) << to_string(r.status) << " after " << r.iterations << " its, viol " << r.max_violation;
@@ -94,7 +94,7 @@ TEST(ConsensusSolver, BranchesWithDifferentRiskCirclesShareTheirFirstStates) {
   ProblemSpec p = testing::straight_run(10.8);
   p.n_branches = 2;
   p.branches[1] = p.branches[0];
-  p.branches[1].add_risk({6.0, 1.0}, 1.2);  // only branch 1 sees this risk region
+  ASSERT_TRUE(p.branches[1].add_risk({6.0, 1.0}, 1.2).ok());  // only branch 1 sees this risk region
   ConsensusSolver s;
   const SolveReport& r = s.solve(p);
   ASSERT_TRUE(r.converged) << to_string(r.status) << " after " << r.iterations;
@@ -221,7 +221,7 @@ TEST(ConsensusSolver, ControlTreeScheduleSharesTheTrunk) {
   p.n_consensus = 4;  // trunk of 1 s
   p.n_branches = 2;
   p.branches[1] = p.branches[0];
-  p.branches[1].add_obstacle({{5.0, 0.8}, {0.0, 0.0}, 1.0});  // hypothesised obstacle present
+  ASSERT_TRUE(p.branches[1].add_obstacle({{5.0, 0.8}, {0.0, 0.0}, 1.0}).ok());  // hypothesised obstacle present
   // The inner AL runs 10 multiplier rounds; with ρ_kin = 1 the kinematic residual is still
   // ~0.1 m after them, with ρ_kin = 10 it is below 1e-2 (the control-tree planner should set it).
   p.penalties.rho_kin = 10.0;
@@ -236,23 +236,6 @@ TEST(ConsensusSolver, ControlTreeScheduleSharesTheTrunk) {
   EXPECT_EQ(o.schedule.rho_at(0), 0.0);
   EXPECT_EQ(o.schedule.rho_at(1), 1.0);  // μ_init = 2 → ρ = 1
   EXPECT_EQ(o.schedule.rho_at(3), 4.0);  // μ = 2·2² = 8
-}
-
-TEST(ConsensusSolver, RejectsBadSetUp) {
-  ConsensusSolver s;
-  ProblemSpec p = testing::straight_run();
-  p.horizon = 0;
-  EXPECT_THROW(s.solve(p), std::invalid_argument);
-  p = testing::straight_run();
-  p.n_consensus = 30;
-  EXPECT_THROW(s.solve(p), std::invalid_argument);
-  p = testing::straight_run();
-  p.s0(0) = std::nan("");
-  EXPECT_THROW(s.solve(p), std::invalid_argument);
-  BranchSpec b;
-  for (int j = 0; j < kMaxCirclesPerStep; ++j) b.add_risk({0.0, 0.0}, 1.0);
-  EXPECT_THROW(b.add_risk({0.0, 0.0}, 1.0), std::invalid_argument);
-  EXPECT_THROW(b.add_obstacle({}), std::invalid_argument);
 }
 
 }  // namespace

@@ -33,13 +33,13 @@ TEST(GrowingCircle, FeasibilityUsesTheRadiusOfEachStep) {
   // (3, 0) with r(j) = 0.5 + 0.25·j (cap 10) penetrates by 0.5 + 0.25j − |3 − 0.25j|:
   // 0.5j − 2.5 for j ≤ 12, 3.5 for j ≥ 12, so the largest penetration is 3.5.
   ProblemSpec p = testing::straight_run();
-  p.branches[0].add_risk({3.0, 0.0}, 10.0, 0.5, 1.0);
+  ASSERT_TRUE(p.branches[0].add_risk({3.0, 0.0}, 10.0, 0.5, 1.0).ok());
   StageVec x[kMaxHorizon];
   for (int k = 0; k < p.horizon; ++k) x[k] << 1.0, 0.0, 0.25 * (k + 1), 0.0, 0.0;
   EXPECT_NEAR(feasibility(p, 0, x).circle, 3.5, 1e-12);
   // The same circle with a fixed radius 10 penetrates by 10 − 0 = 10 at j = 12 (on the centre).
   ProblemSpec q = testing::straight_run();
-  q.branches[0].add_risk({3.0, 0.0}, 10.0);
+  ASSERT_TRUE(q.branches[0].add_risk({3.0, 0.0}, 10.0).ok());
   EXPECT_NEAR(feasibility(q, 0, x).circle, 10.0, 1e-12);
 }
 
@@ -49,7 +49,7 @@ TEST(GrowingCircle, SolverStopsBeforeTheGrowingCircle) {
   // reached at t = 2.5 s, p_x(k) ≤ 6 − min(3, 0.5 + t_k) for every k (to the feasibility tolerance).
   ProblemSpec p = testing::straight_run(8.0);
   p.penalties = {1000.0, 10.0, 10.0, 1.0};  // the cmpc planner's penalties
-  p.branches[0].add_risk({6.0, 0.0}, 3.0, 0.5, 1.0);
+  ASSERT_TRUE(p.branches[0].add_risk({6.0, 0.0}, 3.0, 0.5, 1.0).ok());
   ConsensusSolver s;
   const SolveReport& r = s.solve(p);
   ASSERT_TRUE(r.usable(s.options().feasibility_tol)) << to_string(r.status) << " violation " << r.max_violation << " after " << r.iterations;
@@ -64,8 +64,8 @@ TEST(GrowingCircle, RecordedProblemsKeepTheGrowth) {
   std::vector<RecordedProblem> probs(1);
   probs[0].source = "test";
   probs[0].problem = testing::straight_run();
-  probs[0].problem.branches[0].add_risk({3.0, 1.0}, 2.5, 0.75, 0.5);
-  probs[0].problem.branches[0].add_risk({4.0, -1.0}, 1.5);
+  ASSERT_TRUE(probs[0].problem.branches[0].add_risk({3.0, 1.0}, 2.5, 0.75, 0.5).ok());
+  ASSERT_TRUE(probs[0].problem.branches[0].add_risk({4.0, -1.0}, 1.5).ok());
   std::stringstream ss;
   write_problems(ss, probs);
   const std::vector<RecordedProblem> back = read_problems(ss, "mem");

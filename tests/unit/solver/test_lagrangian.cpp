@@ -104,7 +104,7 @@ TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
   EXPECT_EQ(f.circle, 0.0);
   EXPECT_LE(f.input, 0.0);
   // A circle over the path is reported with its penetration depth, metres.
-  p.branches[0].add_obstacle({{x[3](kIpx), x[3](kIpy) + 0.2}, {0.0, 0.0}, 0.5});
+  ASSERT_TRUE(p.branches[0].add_obstacle({{x[3](kIpx), x[3](kIpy) + 0.2}, {0.0, 0.0}, 0.5}).ok());
   EXPECT_NEAR(feasibility(p, 0, x.data()).circle, 0.3, 1e-12);
 }
 
