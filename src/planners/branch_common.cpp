@@ -5,6 +5,67 @@
 
 namespace occnav::branch {
 
+ParamDecl horizon_param(const std::string& help) {
+  return {"horizon_steps", ParamKind::kInteger, 24.0, "steps", 2, solver::kMaxHorizon, {}, help};
+}
+
+ParamDecl dt_param(const std::string& help) { return {"dt", ParamKind::kNumber, 0.25, "s", 0.01, 2.0, {}, help}; }
+
+std::vector<ParamDecl> cost_params() {
+  using K = ParamKind;
+  const double big = 1e6;
+  return {
+      {"v_ref", K::kNumber, -1.0, "m/s", -1.0, 20.0, {}, "reference speed; -1 takes the scenario's (paper: 1.8)"},
+      {"w_acc", K::kNumber, 1.8, "", 0.0, big, {}, "weight of C_acc (paper: 1.8)"},
+      {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
+      {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
+  };
+}
+
+ParamDecl rho_input_param() {
+  return {"rho_input", ParamKind::kNumber, 1.0, "", 1e-6, 1e6, {}, "penalty of the input limits"};
+}
+
+ParamDecl warm_start_shift_param() {
+  return {"warm_start_shift", ParamKind::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
+          "steps the previous solution is shifted; -1: round(control period / dt)"};
+}
+
+std::vector<ParamDecl> scope_params(const std::string& guidance_note) {
+  using K = ParamKind;
+  return {
+      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
+      {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
+      {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step" + guidance_note},
+  };
+}
+
+SharedOptions read_shared_options(const ParamSet& p) {
+  SharedOptions o;
+  o.horizon = p.integer("horizon_steps");
+  o.dt = p.number("dt");
+  o.v_ref_param = p.number("v_ref");
+  o.weights = {p.number("w_acc"), p.number("w_vel"), p.number("w_guide")};
+  o.rho_input = p.number("rho_input");
+  o.warm_start_shift = p.integer("warm_start_shift");
+  o.safety_margin = p.number("safety_margin");
+  o.obstacle_range = p.number("obstacle_range");
+  o.guidance_samples = p.integer("guidance_samples");
+  return o;
+}
+
+int SharedOptions::shift_for(double control_period) const {
+  return warm_start_shift >= 0 ? warm_start_shift : static_cast<int>(std::lround(control_period / dt));
+}
+
+GuidanceParams SharedOptions::guidance() const {
+  GuidanceParams gp;
+  gp.samples = guidance_samples;
+  gp.margin = safety_margin;
+  gp.horizon_time = horizon * dt;
+  return gp;
+}
+
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach) {
   const std::vector<Vec2>& path = guidance.path();
   const double remaining = reach - result.path_length;

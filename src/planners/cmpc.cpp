@@ -33,21 +33,20 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
                                           const std::string& executed_branch) {
   using K = ParamKind;
   const double big = 1e6;
-  return {
+  std::vector<ParamDecl> d = {
       // Branches and horizon (paper Section V-A).
       {"branch_vobs", K::kList, branch_vobs, "m/s", 0.0, 10.0, {},
        "assumed max speed v_obs,max of a hidden obstacle, one entry per branch (0: the branch ignores risk regions)"},
-      {"horizon_steps", K::kInteger, 24.0, "steps", 2, solver::kMaxHorizon, {}, "N, planning horizon (paper: 24)"},
-      {"dt", K::kNumber, 0.25, "s", 0.01, 2.0, {}, "planning time step (paper: 0.25)"},
+      branch::horizon_param("N, planning horizon (paper: 24)"),
+      branch::dt_param("planning time step (paper: 0.25)"),
       {"consensus_steps", K::kInteger, double(consensus_steps), "steps", 0, solver::kMaxHorizon, {},
        "N_c, shared first steps of motion (paper: 8, i.e. T_c = 2 s)"},
       {"executed_branch", K::kChoice, executed_branch, "", 0, 0, {"consensus", "conservative", "efficient"},
        "whose first input is applied: the consensus mean, the branch with the largest v_obs,max, or the smallest"},
-      {"v_ref", K::kNumber, -1.0, "m/s", -1.0, 20.0, {}, "reference speed; -1 takes the scenario's (paper: 1.8)"},
-      // Cost weights, eq. (cost).
-      {"w_acc", K::kNumber, 1.8, "", 0.0, big, {}, "weight of C_acc (paper: 1.8)"},
-      {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
-      {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
+  };
+  const auto append = [&d](std::vector<ParamDecl> more) { d.insert(d.end(), more.begin(), more.end()); };
+  append(branch::cost_params());  // v_ref and the cost weights, eq. (cost)
+  append({
       // Penalties of eq. (ALM) (paper: all 1).
       {"rho_obs", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of G_obs (paper: 1; see README, solver scaling)"},
       {"rho_risk", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of G_risk (paper: 1; see README, solver scaling)"},
@@ -55,7 +54,7 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"rho_cons", K::kNumber, 1.0, "", 1e-6, big, {}, "proximal penalty of the consensus constraint"},
       {"rho_cons_growth", K::kNumber, 1.02, "", 1.0, 10.0, {},
        "factor on rho_cons per ADMM iteration (paper: 1, fixed; see README, solver scaling)"},
-      {"rho_input", K::kNumber, 1.0, "", 1e-6, big, {}, "penalty of the input limits"},
+      branch::rho_input_param(),
       // Termination, eqs. (ALMdualtol)–(ADMMdualtol).
       {"tol_alm_dual", K::kNumber, 0.15, "", 1e-9, big, {}, "epsilon_dual on ||grad L_z|| (paper: 0.15)"},
       {"tol_admm_primal", K::kNumber, 0.1, "", 1e-9, big, {}, "xi_pri on ||s_z - s~|| (paper: 0.1)"},
@@ -63,8 +62,7 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"feasibility_tol", K::kNumber, 0.02, "m", 1e-9, big, {}, "largest constraint violation a converged plan may keep"},
       {"max_iterations", K::kInteger, 300.0, "", 1, 100000, {}, "ADMM iteration limit (paper: 300)"},
       {"newton_steps", K::kInteger, 2.0, "", 1, 100, {}, "Newton steps per branch per ADMM iteration"},
-      {"warm_start_shift", K::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
-       "steps the previous solution is shifted; -1: round(control period / dt)"},
+      branch::warm_start_shift_param(),
       // Risk regions, eqs. (centers), (risk_radius).
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
@@ -84,11 +82,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
-      // Safety distances and scope.
-      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
-      {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
-      {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step"},
-  };
+  });
+  append(branch::scope_params());  // safety distances and scope
+  return d;
 }
 
 PlannerInfo cmpc_info() {
@@ -108,19 +104,14 @@ PlannerInfo mpc_worst_info() {
                      "one branch with risk regions at v_obs,max = 1 m/s (worst case)", {1.0}, 0, "consensus");
 }
 
-CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(params)), name_(std::move(name)) {
+CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
+    : Planner(std::move(params)), name_(std::move(name)), shared_(branch::read_shared_options(params_)) {
   const ParamSet& p = params_;
   branch_vobs_ = p.list("branch_vobs");
   if (branch_vobs_.empty() || static_cast<int>(branch_vobs_.size()) > solver::kMaxBranches)
     throw InputError("planner parameter 'branch_vobs' needs 1 to " + std::to_string(solver::kMaxBranches) +
                      " entries, got " + std::to_string(branch_vobs_.size()));
-  horizon_ = p.integer("horizon_steps");
-  dt_ = p.number("dt");
-  consensus_steps_ = std::min(p.integer("consensus_steps"), horizon_);
-  v_ref_param_ = p.number("v_ref");
-  safety_margin_ = p.number("safety_margin");
-  obstacle_range_ = p.number("obstacle_range");
-  warm_start_shift_ = p.integer("warm_start_shift");
+  consensus_steps_ = std::min(p.integer("consensus_steps"), shared_.horizon);
   executed_rule_ = p.choice("executed_branch");
 
   risk_params_.regions = p.integer("occluded_regions");
@@ -135,7 +126,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
   relax_after_ = p.integer("recovery_relax_after");
   relax_levels_ = p.integer("recovery_relax_levels");
   risk_params_.sigma = p.number("risk_sigma");
-  risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, safety_margin_ + 0.05);
+  risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, shared_.safety_margin + 0.05);
 
   solver::SolverOptions& o = solver_.options();
   max_iterations_ = p.integer("max_iterations");
@@ -149,18 +140,14 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params) : Planner(std::move(
   o.schedule = solver::ConsensusSchedule::paper(p.number("rho_cons"));
   o.schedule.rho_growth = p.number("rho_cons_growth");
 
-  GuidanceParams gp;
-  gp.samples = p.integer("guidance_samples");
-  gp.margin = safety_margin_;
-  gp.horizon_time = horizon_ * dt_;
-  guidance_ = GuidancePlanner(gp);
+  guidance_ = GuidancePlanner(shared_.guidance());
 
-  problem_.horizon = horizon_;
-  problem_.dt = dt_;
+  problem_.horizon = shared_.horizon;
+  problem_.dt = shared_.dt;
   problem_.n_consensus = branch_vobs_.size() > 1 ? consensus_steps_ : 0;
   problem_.n_branches = static_cast<int>(branch_vobs_.size());
-  problem_.weights = {p.number("w_acc"), p.number("w_vel"), p.number("w_guide")};
-  problem_.penalties = {p.number("rho_kin"), p.number("rho_obs"), p.number("rho_risk"), p.number("rho_input")};
+  problem_.weights = shared_.weights;
+  problem_.penalties = {p.number("rho_kin"), p.number("rho_obs"), p.number("rho_risk"), shared_.rho_input};
   branch_risk_.resize(branch_vobs_.size());
 }
 
@@ -212,17 +199,17 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
   // from it instead of a failed iterate (or a cold start at the measured speed).
   const RobotSpec& r = *obs.robot;
   const double kappa = out.v_cmd > 1e-6 ? out.omega_cmd / out.v_cmd : 0.0;
-  for (int k = 0; k < horizon_; ++k) {
-    const double v = std::max(0.0, out.v_cmd - r.max_decel * dt_ * k);
+  for (int k = 0; k < shared_.horizon; ++k) {
+    const double v = std::max(0.0, out.v_cmd - r.max_decel * shared_.dt * k);
     seed_[k] = solver::Input(v, kappa * v);
   }
-  solver_.seed_rollout(seed_.data(), horizon_);
+  solver_.seed_rollout(seed_.data(), shared_.horizon);
 }
 
 solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
-  const double inflate = robot.bounding_radius() + safety_margin_;
-  branch::set_measured_state(obs, v_ref_param_, problem_);
+  const double inflate = robot.bounding_radius() + shared_.safety_margin;
+  branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
   const double v_ref = problem_.v_ref;
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
@@ -237,7 +224,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
 
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
-  branch::obstacles_in_range(obs, obstacle_range_, obstacle_order_);
+  branch::obstacles_in_range(obs, shared_.obstacle_range, obstacle_order_);
 
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
@@ -251,7 +238,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
     solver::InputCheck added =
-        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, obstacle_range_, b);
+        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b);
     for (std::size_t i = 0; added.ok() && i < branch_risk_[z].size(); ++i) {
       const RiskCircle& rc = branch_risk_[z][i];
       added = b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate, rc.r_start + inflate,
@@ -280,7 +267,7 @@ void CmpcPlanner::fill_plan(const Observation& obs, const solver::SolveReport& r
     PlannedTrajectory& t = out.branches[z];
     t.label = branch_label(branch_vobs_[z]);
     t.probability = 1.0 / problem_.n_branches;
-    branch::copy_trajectory(solver_, z, horizon_, t);
+    branch::copy_trajectory(solver_, z, shared_.horizon, t);
     for (const RiskCircle& rc : branch_risk_[z]) out.risk_regions.push_back({z, rc.circle});
   }
   for (const OccludedRegion& r : regions_) branch::record_occluded_region(r, obs, out);
@@ -298,9 +285,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   // Bounded effort while recovering from a failed solve (the next solve starts from the braking plan).
   o.max_iterations = failures_ > 0 && recovery_iterations_ > 0 ? std::min(max_iterations_, recovery_iterations_)
                                                                : max_iterations_;
-  o.warm_start_shift = warm_start_shift_ >= 0
-                           ? warm_start_shift_
-                           : static_cast<int>(std::lround(obs.control_period / dt_));
+  o.warm_start_shift = shared_.shift_for(obs.control_period);
 
   // Bad numbers in the problem (e.g. a non-finite obstacle, a circle that did not fit): a failed
   // step like any other, braked through, with the warm start dropped.
@@ -331,11 +316,11 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   out.omega_cmd = u0(1);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
   // Held: crawling below a fifth of the reference speed, and commanded to.
-  const double held_speed = 0.2 * (v_ref_param_ < 0.0 ? obs.v_ref : v_ref_param_);
+  const double held_speed = 0.2 * (shared_.v_ref_param < 0.0 ? obs.v_ref : shared_.v_ref_param);
   note_outcome(true, obs.v < held_speed && out.v_cmd < held_speed);
 
   // Remember this plan's inputs for a later fallback.
-  fallback_.remember(solver_, std::max(pick, 0), horizon_, obs.t, dt_);
+  fallback_.remember(solver_, std::max(pick, 0), shared_.horizon, obs.t, shared_.dt);
 }
 
 }  // namespace occnav

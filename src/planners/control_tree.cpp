@@ -33,7 +33,8 @@ std::string branch_label(unsigned mask, int n) {
   std::string s;
   for (int i = 0; i < n; ++i) {
     if (i > 0) s += ", ";
-    s += "R" + std::to_string(i) + ((mask >> i) & 1u ? " present" : " absent");
+    // Appended piece by piece (GCC 12 warns falsely on "R" + std::to_string(...)).
+    s.append("R").append(std::to_string(i)).append((mask >> i) & 1u ? " present" : " absent");
   }
   return s;
 }
@@ -83,11 +84,11 @@ void control_tree_branches(const std::vector<double>& p, double p_clamp_min, dou
 std::vector<ParamDecl> control_tree_params() {
   using K = ParamKind;
   const double big = 1e6;
-  return {
+  std::vector<ParamDecl> d = {
       // Tree (notes/control-tree.md: phases of 1 s, 4 steps each).
-      {"horizon_steps", K::kInteger, 24.0, "steps", 2, solver::kMaxHorizon, {},
-       "N, planning horizon; 24 like the other planners for a fair comparison (the original: 20 = 5 phases of 4 steps)"},
-      {"dt", K::kNumber, 0.25, "s", 0.01, 2.0, {}, "planning time step (original: 0.25)"},
+      branch::horizon_param(
+          "N, planning horizon; 24 like the other planners for a fair comparison (the original: 20 = 5 phases of 4 steps)"),
+      branch::dt_param("planning time step (original: 0.25)"),
       {"trunk_steps", K::kInteger, 4.0, "steps", 0, solver::kMaxHorizon, {},
        "shared trunk before the branching point, states s(1..trunk) (original: 4 = one 1 s phase)"},
       {"occluded_regions", K::kInteger, 2.0, "", 0, 3, {},
@@ -102,11 +103,11 @@ std::vector<ParamDecl> control_tree_params() {
        "hidden-block centre moved this far into the shadow from the tangent line (so it is hidden)"},
       {"rehypothesise", K::kBool, 0.0, "", 0, 1, {},
        "after a hypothesis is seen absent, place a new one at the occluder's current shadow edge (original: off, each hidden variable resolves once)"},
-      {"v_ref", K::kNumber, -1.0, "m/s", -1.0, 20.0, {}, "reference speed; -1 takes the scenario's (paper: 1.8)"},
-      // Cost eq. (cost), shared with the CMPC family (the original's lane-keeping cost has no counterpart here).
-      {"w_acc", K::kNumber, 1.8, "", 0.0, big, {}, "weight of C_acc (paper: 1.8)"},
-      {"w_vel", K::kNumber, 5.0, "", 0.0, big, {}, "weight of C_vel (paper: 5.0)"},
-      {"w_guide", K::kNumber, 3.5, "", 0.0, big, {}, "weight of C_guide (paper: 3.5)"},
+  };
+  const auto append = [&d](std::vector<ParamDecl> more) { d.insert(d.end(), more.begin(), more.end()); };
+  // v_ref and cost eq. (cost), shared with the CMPC family (the original's lane-keeping cost has no counterpart here).
+  append(branch::cost_params());
+  append({
       // Inner augmented Lagrangian (original: mu = 1).
       {"rho_kin", K::kNumber, 1000.0, "", 1e-6, big, {}, "penalty of the kinematic equalities (original: 1; the same scaling as cmpc, see README)"},
       {"rho_obs", K::kNumber, 10.0, "", 1e-6, big, {}, "penalty of the obstacle and hypothesis circles (original: 1; as cmpc)"},
@@ -130,13 +131,10 @@ std::vector<ParamDecl> control_tree_params() {
       {"al_rounds", K::kInteger, 10.0, "", 1, 1000, {},
        "cap on augmented-Lagrangian multiplier updates per branch per ADMM iteration, they stop at al_tol (solver preset: 10)"},
       {"al_tol", K::kNumber, 1e-2, "", 0.0, big, {}, "constraint violation ending the augmented-Lagrangian rounds (original: 1e-2)"},
-      {"warm_start_shift", K::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
-       "steps the previous solution is shifted; -1: round(control period / dt)"},
-      // Safety distances and scope (as cmpc).
-      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
-      {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
-      {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step (as cmpc)"},
-  };
+      branch::warm_start_shift_param(),
+  });
+  append(branch::scope_params(" (as cmpc)"));  // safety distances and scope (as cmpc)
+  return d;
 }
 
 PlannerInfo control_tree_info() {
@@ -151,11 +149,10 @@ PlannerInfo control_tree_info() {
   return info;
 }
 
-ControlTreePlanner::ControlTreePlanner(ParamSet params) : Planner(std::move(params)) {
+ControlTreePlanner::ControlTreePlanner(ParamSet params)
+    : Planner(std::move(params)), shared_(branch::read_shared_options(params_)) {
   const ParamSet& p = params_;
-  horizon_ = p.integer("horizon_steps");
-  dt_ = p.number("dt");
-  trunk_steps_ = std::min(p.integer("trunk_steps"), horizon_);
+  trunk_steps_ = std::min(p.integer("trunk_steps"), shared_.horizon);
   max_regions_ = p.integer("occluded_regions");
   p_present_ = p.number("p_present");
   p_drop_ = p.number("p_drop");
@@ -167,10 +164,6 @@ ControlTreePlanner::ControlTreePlanner(ParamSet params) : Planner(std::move(para
   hypothesis_gap_ = p.number("hypothesis_gap");
   hypothesis_inset_ = p.number("hypothesis_inset");
   rehypothesise_ = p.boolean("rehypothesise");
-  v_ref_param_ = p.number("v_ref");
-  safety_margin_ = p.number("safety_margin");
-  obstacle_range_ = p.number("obstacle_range");
-  warm_start_shift_ = p.integer("warm_start_shift");
   failure_feasibility_ = p.choice("failure_rule") == "feasibility";
 
   // The original's schedule, with the declared values.
@@ -192,16 +185,12 @@ ControlTreePlanner::ControlTreePlanner(ParamSet params) : Planner(std::move(para
   solver_.options() = o;
 
   // The same guidance as cmpc.
-  GuidanceParams gp;
-  gp.samples = p.integer("guidance_samples");
-  gp.margin = safety_margin_;
-  gp.horizon_time = horizon_ * dt_;
-  guidance_ = GuidancePlanner(gp);
+  guidance_ = GuidancePlanner(shared_.guidance());
 
-  problem_.horizon = horizon_;
-  problem_.dt = dt_;
-  problem_.weights = {p.number("w_acc"), p.number("w_vel"), p.number("w_guide")};
-  problem_.penalties = {p.number("rho_kin"), p.number("rho_obs"), 1.0, p.number("rho_input")};
+  problem_.horizon = shared_.horizon;
+  problem_.dt = shared_.dt;
+  problem_.weights = shared_.weights;
+  problem_.penalties = {p.number("rho_kin"), p.number("rho_obs"), 1.0, shared_.rho_input};
 
   // Buffers for the capacities (no growth in the hot loop once an episode has placed its hypotheses).
   regions_.reserve(kCandidateRegions);
@@ -279,7 +268,7 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
   active_.clear();
   active_region_.clear();
   active_p_.clear();
-  const double inflate = obs.robot->bounding_radius() + safety_margin_;
+  const double inflate = obs.robot->bounding_radius() + shared_.safety_margin;
   for (int ri = 0; ri < static_cast<int>(regions_.size()); ++ri) {
     if (static_cast<int>(active_.size()) >= max_regions_) break;
     const OccludedRegion& r = regions_[ri];
@@ -306,10 +295,10 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
 }
 
 solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
-  const double inflate = obs.robot->bounding_radius() + safety_margin_;
-  branch::set_measured_state(obs, v_ref_param_, problem_);
+  const double inflate = obs.robot->bounding_radius() + shared_.safety_margin;
+  branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
-  branch::obstacles_in_range(obs, obstacle_range_, obstacle_order_);
+  branch::obstacles_in_range(obs, shared_.obstacle_range, obstacle_order_);
 
   // Branches: present/absent combinations with their probabilities.
   control_tree_branches(active_p_, p_clamp_min_, p_clamp_max_, p_drop_, branch_p_, branch_mask_);
@@ -323,7 +312,7 @@ solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, con
     spec.guidance = Eigen::Vector2d(target.x, target.y);
     spec.consensus_weight = branch_p_[b];  // z = Σ_b P(b)·x_b on the trunk
     solver::InputCheck added =
-        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, obstacle_range_, spec);
+        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, shared_.obstacle_range, spec);
     if (!added.ok()) return added;
     // Present hypotheses: static keep-out circles at every state, trunk included.
     for (int i = 0; i < n_hyp; ++i) {
@@ -346,7 +335,7 @@ void ControlTreePlanner::fill_plan(const Observation& obs, const solver::SolveRe
     PlannedTrajectory& t = out.branches[b];
     t.label = branch_label(branch_mask_[b], n_hyp);
     t.probability = branch_p_[b];
-    branch::copy_trajectory(solver_, b, horizon_, t);
+    branch::copy_trajectory(solver_, b, shared_.horizon, t);
     // The hypothesised obstacles of this branch, drawn as its "risk regions".
     for (int i = 0; i < n_hyp; ++i)
       if ((branch_mask_[b] >> i) & 1u) out.risk_regions.push_back({b, hypotheses_[active_[i]].circle});
@@ -368,8 +357,7 @@ void ControlTreePlanner::do_plan(const Observation& obs, Plan& out) {
 
   const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
-  o.warm_start_shift = warm_start_shift_ >= 0 ? warm_start_shift_
-                                              : static_cast<int>(std::lround(obs.control_period / dt_));
+  o.warm_start_shift = shared_.shift_for(obs.control_period);
 
   // Bad numbers in the problem, or a circle that did not fit: braked through, warm start dropped.
   const solver::SolveReport* rep = built.ok() ? &solver_.solve(problem_) : nullptr;
@@ -398,7 +386,7 @@ void ControlTreePlanner::do_plan(const Observation& obs, Plan& out) {
   out.v_cmd = u0(0);
   out.omega_cmd = u0(1);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
-  fallback_.remember(solver_, likeliest, horizon_, obs.t, dt_);
+  fallback_.remember(solver_, likeliest, shared_.horizon, obs.t, shared_.dt);
 }
 
 }  // namespace occnav

@@ -10,7 +10,7 @@ endif()
 # ---- solver (issue 3): 3-branch N = 24 consensus solve, warm-started, target ≲ 1 ms median ----
 if(benchmark_FOUND)
   add_executable(bench_solver bench_solver.cpp)
-  target_link_libraries(bench_solver PRIVATE occnav_solver benchmark::benchmark occnav_warnings)
+  target_link_libraries(bench_solver PRIVATE occnav_test_support benchmark::benchmark occnav_warnings)
   target_include_directories(bench_solver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/solver)  # shared test problems
 endif()
 

@@ -1,18 +1,57 @@
-// Pieces shared by the planners built on the branch solver (cmpc family, control-tree): turning an
-// Observation into the common parts of a solver::ProblemSpec, copying a solution into the Plan
+// Pieces shared by the planners built on the branch solver (cmpc family, control-tree): the
+// parameters they declare alike and the options read from them, turning an Observation into the
+// common parts of a solver::ProblemSpec, copying a solution into the Plan
 // record, the executed first input, and the braking fallback. Each planner keeps its own branch
 // construction; only the mathematics that is the same lives here.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/params.hpp"
 #include "occnav/planning/plan.hpp"
 #include "occnav/solver/consensus_solver.hpp"
 
 namespace occnav::branch {
+
+// ---- Parameters both planners declare (name, default, range and help text written once). Each
+// planner places them in its own declared list, so the order of that list (printed by `occnav
+// planners`, part of a sweep case's id) is its own. ----
+
+// N, planning horizon; `help` is the planner's text.
+ParamDecl horizon_param(const std::string& help);
+// Planning time step; `help` is the planner's text.
+ParamDecl dt_param(const std::string& help);
+// v_ref, then the weights of eq. (cost): w_acc, w_vel, w_guide.
+std::vector<ParamDecl> cost_params();
+// rho_input, the penalty of the input limits.
+ParamDecl rho_input_param();
+// warm_start_shift.
+ParamDecl warm_start_shift_param();
+// safety_margin, obstacle_range, guidance_samples (`guidance_note`, e.g. " (as cmpc)", ends its help).
+std::vector<ParamDecl> scope_params(const std::string& guidance_note = "");
+
+// The values of the parameters above, read once.
+struct SharedOptions {
+  int horizon = 24;             // horizon_steps
+  double dt = 0.25;             // dt, s
+  double v_ref_param = -1.0;    // v_ref, m/s (< 0: the observation's)
+  solver::CostWeights weights;  // w_acc, w_vel, w_guide
+  double rho_input = 1.0;       // rho_input
+  int warm_start_shift = -1;    // warm_start_shift (< 0: one control period)
+  double safety_margin = 0.1;   // safety_margin, m
+  double obstacle_range = 15.0; // obstacle_range, m
+  int guidance_samples = 200;   // guidance_samples
+
+  // Steps the previous solution is shifted for a control period of `control_period` s.
+  int shift_for(double control_period) const;
+  // The guidance planner's settings: guidance_samples, margin = safety_margin, T_h = N·dt.
+  GuidanceParams guidance() const;
+};
+SharedOptions read_shared_options(const ParamSet& p);
 
 // Measured state s(0), previous input u(−1), reference speed (`v_ref_param` < 0 takes the
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.

@@ -72,14 +72,9 @@ class CmpcPlanner final : public Planner {
 
   std::string name_;
   // Resolved parameters (read once from params_).
+  branch::SharedOptions shared_;      // the ones declared alike by control-tree
   std::vector<double> branch_vobs_;   // v_obs,max per branch, m/s (0: no risk regions)
-  int horizon_ = 24;
-  double dt_ = 0.25;
   int consensus_steps_ = 8;
-  double v_ref_param_ = -1.0;
-  double safety_margin_ = 0.1;
-  double obstacle_range_ = 15.0;
-  int warm_start_shift_ = -1;
   std::string executed_rule_;
   RiskRegionParams risk_params_;
   double risk_v_floor_ = -1.0, risk_v_floor_ratio_ = 0.55;  // see cmpc_family_params

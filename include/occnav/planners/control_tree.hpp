@@ -127,8 +127,7 @@ class ControlTreePlanner final : public Planner {
   void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
 
   // Resolved parameters.
-  int horizon_ = 24;
-  double dt_ = 0.25;
+  branch::SharedOptions shared_;  // the parameters declared alike by cmpc
   int trunk_steps_ = 4;
   int max_regions_ = 2;
   double p_present_ = 0.25;
@@ -138,10 +137,6 @@ class ControlTreePlanner final : public Planner {
   double hypothesis_gap_ = 0.0;
   double hypothesis_inset_ = 0.05;
   bool rehypothesise_ = false;
-  double v_ref_param_ = -1.0;
-  double safety_margin_ = 0.1;
-  double obstacle_range_ = 15.0;
-  int warm_start_shift_ = -1;
   bool failure_feasibility_ = false;  // failure_rule == "feasibility"
 
   solver::ConsensusSolver solver_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "occnav/planners/control_tree.hpp"
@@ -256,6 +257,27 @@ TEST(ControlTreePlanner, SolverFailureBrakesAtMaximumDeceleration) {
   EXPECT_EQ(planner.fallback_count(), 1);
   // The next call is not broken.
   obs.step = 1;
+  EXPECT_NE(planner.plan(obs).status, PlanStatus::kFallback);
+  EXPECT_EQ(planner.fallback_count(), 1);
+}
+
+TEST(ControlTreePlanner, NonFiniteObstacleIsAFallbackNotAnException) {
+  // A NaN velocity makes the solver refuse the problem (SolveStatus::kBadInput): the car brakes,
+  // the fallback is counted once, and the next good observation plans normally.
+  const Scenario s = road();
+  ControlTreePlanner planner(defaults());
+  planner.reset(1);
+  VisibleObstacle bad = block(0, {8.0, 2.0});
+  bad.velocity = {0.0, std::numeric_limits<double>::quiet_NaN()};
+  Observation obs = observe(s, 0, s.robot.start, 1.5, {bad});
+  const Plan* plan = nullptr;
+  ASSERT_NO_THROW(plan = &planner.plan(obs));
+  EXPECT_EQ(plan->status, PlanStatus::kFallback);
+  EXPECT_NEAR(plan->v_cmd, 1.5 - s.robot.max_decel * obs.control_period, 1e-12);
+  EXPECT_EQ(planner.fallback_count(), 1);
+  EXPECT_EQ(planner.solver().report().status, solver::SolveStatus::kBadInput);
+  EXPECT_EQ(planner.solver().report().input.path(), "branches[0].circles[0].vel[1]");
+  obs = observe(s, 1, s.robot.start, 1.5, {block(0, {8.0, 2.0})});
   EXPECT_NE(planner.plan(obs).status, PlanStatus::kFallback);
   EXPECT_EQ(planner.fallback_count(), 1);
 }
