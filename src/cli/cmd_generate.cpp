@@ -43,7 +43,7 @@ int generate(const GenerateArgs& a) {
   if (std::filesystem::exists(a.out, ec) && !a.force) throw InputError(a.out + ": exists (use --force to replace it)");
   write_file_atomic(a.out, text);
   int movers = 0;
-  for (const auto& o : s.obstacles) movers += o.motion ? 1 : 0;
+  for (const auto& o : s.obstacles) movers += o.is_mover() ? 1 : 0;
   std::printf("wrote %s: %s scene, %zu obstacles (%d movers), route %.0f m\n", a.out.c_str(), a.family.c_str(),
               s.obstacles.size(), movers, norm(s.robot.goal - s.robot.start.p));
   return 0;

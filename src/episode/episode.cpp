@@ -196,9 +196,14 @@ struct EpisodeSim::Impl {
       const std::string who = c.obstacle >= 0 && c.obstacle < n_obstacles ? scenario.obstacles[c.obstacle].name : "?";
       rec.events.push_back({t1, EventKind::kCollision, c.obstacle, "contact with " + who});
     }
-    if (!st.goal_reached && distance(vehicle.state().pose.p, scenario.robot.goal) <= scenario.robot.goal_tolerance) {
-      st.goal_reached = true;
-      rec.events.push_back({t1, EventKind::kGoalReached, -1, "within the goal tolerance"});
+    if (!st.goal_reached) {
+      const RobotSpec& r = scenario.robot;
+      const bool reached = r.goal_region ? r.goal_region->contains(vehicle.state().pose)
+                                         : distance(vehicle.state().pose.p, r.goal) <= r.goal_tolerance;
+      if (reached) {
+        st.goal_reached = true;
+        rec.events.push_back({t1, EventKind::kGoalReached, -1, r.goal_region ? "inside the goal region" : "within the goal tolerance"});
+      }
     }
   }
 
@@ -228,6 +233,8 @@ EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const Episo
   m.control_dt = m.dt * static_cast<double>(m.substeps);
   m.max_physics_steps = std::lround(std::ceil(sim.time_limit / m.dt - 1e-9));
   m.vehicle.reset(scenario.robot.start);
+  // Format 2 `visible` triggers ask perception (never called for a scene without them).
+  m.world.set_visibility_test([&m](const Pose& pose, int i) { return m.perception.is_visible(pose, i); });
 
   m.n_obstacles = m.world.obstacle_count();
   m.st.visible.assign(m.n_obstacles, 0);

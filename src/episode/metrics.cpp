@@ -47,7 +47,7 @@ EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scen
       }
       ++m.collision_count;
       if (e.obstacle >= 0 && e.obstacle < static_cast<int>(scenario.obstacles.size())) {
-        if (scenario.obstacles[e.obstacle].motion) m.collision_mover = true;
+        if (scenario.obstacles[e.obstacle].is_mover()) m.collision_mover = true;
         else m.collision_static = true;
       }
     } else if (e.kind == EventKind::kStalled) {

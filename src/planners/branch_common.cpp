@@ -53,7 +53,7 @@ void add_visible_obstacles(const Observation& obs, const std::vector<int>& order
   cover.clear();
   for (int idx : order) {
     const auto& o = obs.obstacles[idx];
-    box_cover(o.box, o.bound.r, cover);
+    obstacle_cover(o, cover);
     for (const Circle& c : cover) {
       const double d = distance(c.c, obs.pose.p) - c.r;
       if (cover.size() == 1 || d <= range) pieces.push_back({c, o.velocity, d});

@@ -262,7 +262,9 @@ void ControlTreePlanner::resolve_hypotheses(const Observation& obs) {
     // Confirmed: a visible obstacle (not the occluder) is where the hidden one was hypothesised.
     for (const VisibleObstacle& o : obs.obstacles) {
       if (o.id == h.occluder_id) continue;
-      if (distance(o.bound.c, h.circle.c) < o.bound.r + h.circle.r) {
+      bool overlaps = o.parts.empty() && distance(o.bound.c, h.circle.c) < o.bound.r + h.circle.r;
+      for (const ObstaclePart& p : o.parts) overlaps = overlaps || distance(p.box.c, h.circle.c) < p.bound_r + h.circle.r;
+      if (overlaps) {
         h.state = HiddenObstacleHypothesis::State::kConfirmed;
         h.confirmed_by = o.id;
         break;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "occnav/core/rng.hpp"
+#include "occnav/planning/occlusion.hpp"
 
 namespace occnav {
 
@@ -183,10 +184,19 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   const double inflate = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
   inflated_.clear();
   contains_start_.clear();
+  // (An obstacle of another shape than a box: the circles of its parts' covers.)
+  thread_local std::vector<Circle> cover;
   for (const VisibleObstacle& o : obs.obstacles) {
-    const Circle c{o.bound.c, o.bound.r + inflate};
-    inflated_.push_back(c);
-    contains_start_.push_back(squared_norm(start - c.c) <= c.r * c.r ? 1 : 0);
+    if (o.parts.empty()) {
+      cover.assign(1, o.bound);
+    } else {
+      obstacle_cover(o, cover);
+    }
+    for (const Circle& piece : cover) {
+      const Circle c{piece.c, piece.r + inflate};
+      inflated_.push_back(c);
+      contains_start_.push_back(squared_norm(start - c.c) <= c.r * c.r ? 1 : 0);
+    }
   }
 
   // Start and goal are the first two guards, each its own component.

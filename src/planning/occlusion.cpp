@@ -75,6 +75,19 @@ void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out)
   for (int i = 0; i < n; ++i) out.push_back({box.c + axis * (-long_half + (2 * i + 1) * piece_half), r});
 }
 
+void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out) {
+  if (o.parts.empty()) {
+    box_cover(o.box, o.bound.r, out);
+    return;
+  }
+  out.clear();
+  thread_local std::vector<Circle> piece;
+  for (const ObstaclePart& p : o.parts) {
+    box_cover(p.box, p.bound_r, piece);
+    out.insert(out.end(), piece.begin(), piece.end());
+  }
+}
+
 namespace {
 
 // Keeps line j of `reg` only when every corner of `box` lies on the cone side of it (within 1 mm).
@@ -102,25 +115,34 @@ void select_occluded_regions(const Observation& obs, int max_regions, std::vecto
   if (max_regions <= 0) return;
   const double half_fov = 0.5 * obs.sensor.fov;
   std::vector<Circle> cover;
-  for (int k = 0; k < static_cast<int>(obs.obstacles.size()); ++k) {
-    const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
-    box_cover(o.box, o.bound.r, cover);
+  // One box (the obstacle's, or one part of another shape) and the circle that bounds it.
+  const auto add_regions = [&](int k, int id, const OrientedBox& box, const Circle& bound) {
+    box_cover(box, bound.r, cover);
     // A square: its bounding circle (the paper). An elongated box: the two end pieces, each with
     // the lines that are edges of the whole box's shadow.
     const int n = static_cast<int>(cover.size());
     for (int piece : {0, n - 1}) {
-      OccludedRegion reg = make_occluded_region(obs.pose, n == 1 ? o.bound : cover[piece], k, o.id);
+      OccludedRegion reg = make_occluded_region(obs.pose, n == 1 ? bound : cover[piece], k, id);
       const TangentLines& t = reg.lines;
       if (t.robot_inside) continue;                                        // rule (a)
       if (t.length >= obs.sensor.range) continue;                          // rule (b)
       if (std::abs(t.bearing) > t.half_angle + half_fov) continue;         // rule (c)
       if (n > 1) {
-        mark_shadow_edges(o.box, reg);
+        mark_shadow_edges(box, reg);
         if (!reg.line_used[0] && !reg.line_used[1]) continue;
       }
       out.push_back(reg);
       if (n == 1) break;
     }
+  };
+  for (int k = 0; k < static_cast<int>(obs.obstacles.size()); ++k) {
+    const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
+    if (o.parts.empty()) {
+      add_regions(k, o.id, o.box, o.bound);
+      continue;
+    }
+    // Any other shape: every part is an occluder of its own (risk regions from any shape).
+    for (const ObstaclePart& p : o.parts) add_regions(k, o.id, p.box, {p.box.c, p.bound_r});
   }
   // Nearest first by centre distance; ties by id, then index (deterministic).
   std::sort(out.begin(), out.end(), [](const OccludedRegion& a, const OccludedRegion& b) {
@@ -157,7 +179,12 @@ bool is_point_visible(const Pose& robot, const SensorSpec& sensor, const std::ve
   // Sight line blocked by any visible obstacle's bounding circle.
   for (const VisibleObstacle& o : obstacles) {
     if (ignore_id >= 0 && o.id == ignore_id) continue;
-    if (segment_hits_circle(robot.p, p_world, o.bound)) return false;
+    if (o.parts.empty()) {
+      if (segment_hits_circle(robot.p, p_world, o.bound)) return false;
+      continue;
+    }
+    for (const ObstaclePart& p : o.parts)
+      if (segment_hits_circle(robot.p, p_world, {p.box.c, p.bound_r})) return false;
   }
   return true;
 }

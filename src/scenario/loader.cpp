@@ -9,82 +9,50 @@
 
 #include "occnav/scenario/yaml_reader.hpp"
 #include "scenario_checks.hpp"
+#include "scenario_reader.hpp"
 
 namespace occnav {
 
-namespace {
-
-using scenario_detail::kRadPerDeg;
-using scenario_detail::OriginMap;
-
-// Reads YAML values into the model, remembering where each came from for later checks.
-// Only types are checked here (a number is a finite number, a list has the right length);
-// ranges and cross-field rules are check_scenario's.
-class ScenarioReader {
- public:
-  explicit ScenarioReader(OriginMap& origins) : origins_(origins) {}
-
-  void remember(const YamlValue& v) { origins_[v.key_path()] = {v.where(), v.text()}; }
-
-  double number(const YamlValue& v) {
-    remember(v);
-    return v.as_double();
-  }
-  // Assigns the number under `key` of `map` to `out` when present.
-  void number(const YamlValue& map, std::string_view key, double& out) {
-    if (auto v = map.find(key)) out = number(*v);
-  }
-  // The same for an angle written in degrees, stored in radians.
-  void angle(const YamlValue& map, std::string_view key, double& out_rad) {
-    if (auto v = map.find(key)) out_rad = number(*v) * kRadPerDeg;
-  }
-  void flag(const YamlValue& map, std::string_view key, bool& out) {
-    if (auto v = map.find(key)) {
-      remember(*v);
-      out = v->as_bool();
-    }
-  }
-  Vec2 pair(const YamlValue& v) {
-    remember(v);
-    if (!v.is_sequence() || v.size() != 2)
-      v.fail("expected a list of two numbers [x, y], got " + v.kind_and_text());
-    const auto e = v.elements(2, 2);
-    return {number(e[0]), number(e[1])};
-  }
-  std::string name(const YamlValue& v) {
-    remember(v);
-    return v.as_string(scenario_detail::kMaxNameLength);
-  }
-
-  Scenario read(const YamlValue& root);
-
- private:
-  void read_robot(const YamlValue& robot, RobotSpec& r);
-  void read_obstacles(const YamlValue& list, Scenario& s);
-  void read_planners(const YamlValue& planners, Scenario& s);
-  ParamValue param_value(const YamlValue& v);
-
-  OriginMap& origins_;
-};
+namespace scenario_detail {
 
 Scenario ScenarioReader::read(const YamlValue& root) {
   Scenario s;
   root.expect_map();
-  root.check_keys({"name", "seed", "robot", "sensor", "reference_path", "default_obstacle_size", "obstacles",
-                   "sim", "planners"});
+  const bool has_format = root.find("format").has_value();
+  if (auto f = root.find("format")) {
+    remember(*f);
+    s.format = static_cast<int>(f->as_int(1, 2));
+  }
+  if (!has_format)  // format 1 as it always was (the same messages)
+    root.check_keys({"name", "seed", "robot", "sensor", "reference_path", "default_obstacle_size", "obstacles",
+                     "sim", "planners"});
+  else if (s.format == 1)
+    root.check_keys({"format", "name", "seed", "robot", "sensor", "reference_path", "default_obstacle_size",
+                     "obstacles", "sim", "planners"});
+  else
+    root.check_keys({"format", "name", "seed", "robot", "sensor", "reference_path", "default_obstacle_size",
+                     "obstacles", "triggers", "sim", "planners", "expect"});
   s.name = name(root.require("name"));
   if (auto v = root.find("seed")) {
     remember(*v);
     s.seed = v->as_uint64();
   }
 
-  read_robot(root.require("robot"), s.robot);
+  read_robot(root.require("robot"), s.robot, s.format);
 
   if (auto sensor = root.find("sensor")) {
     sensor->expect_map();
-    sensor->check_keys({"range", "fov_deg"});
+    if (s.format == 1) sensor->check_keys({"range", "fov_deg"});
+    else sensor->check_keys({"range", "fov_deg", "visibility"});
     number(*sensor, "range", s.sensor.range);
     angle(*sensor, "fov_deg", s.sensor.fov);
+    if (auto vis = sensor->find("visibility")) {
+      remember(*vis);
+      const std::string rule = vis->as_string(64);
+      if (rule == "centre" || rule == "center") s.sensor.visibility = VisibilityRule::kCentre;
+      else if (rule == "boundary") s.sensor.visibility = VisibilityRule::kBoundary;
+      else vis->fail("expected \"centre\" or \"boundary\", got " + vis->text());
+    }
   }
 
   if (auto path = root.find("reference_path")) {
@@ -99,7 +67,14 @@ Scenario ScenarioReader::read(const YamlValue& root) {
   }
 
   if (auto size = root.find("default_obstacle_size")) s.default_obstacle_size = pair(*size);
-  if (auto obstacles = root.find("obstacles")) read_obstacles(*obstacles, s);
+  if (s.format == 2) {
+    // Shared triggers first: obstacles refer to them by name.
+    if (auto triggers = root.find("triggers")) read_triggers_v2(*triggers, s);
+    if (auto obstacles = root.find("obstacles")) read_obstacles_v2(*obstacles, s);
+    if (auto expect = root.find("expect")) read_expect_v2(*expect, s);
+  } else if (auto obstacles = root.find("obstacles")) {
+    read_obstacles(*obstacles, s);
+  }
 
   if (auto sim = root.find("sim")) {
     sim->expect_map();
@@ -114,7 +89,7 @@ Scenario ScenarioReader::read(const YamlValue& root) {
   return s;
 }
 
-void ScenarioReader::read_robot(const YamlValue& robot, RobotSpec& r) {
+void ScenarioReader::read_robot(const YamlValue& robot, RobotSpec& r, int format) {
   robot.expect_map();
   robot.check_keys({"length", "width", "wheelbase", "max_steer_deg", "max_steer_rate_deg", "max_speed",
                     "min_speed", "max_accel", "max_decel", "v_ref", "start", "goal", "goal_tolerance"});
@@ -140,6 +115,10 @@ void ScenarioReader::read_robot(const YamlValue& robot, RobotSpec& r) {
 
   const YamlValue goal = robot.require("goal");
   remember(goal);
+  if (format == 2) {
+    read_goal_v2(goal, r);
+    return;
+  }
   goal.expect_map();
   goal.check_keys({"x", "y"});
   r.goal = {number(goal.require("x")), number(goal.require("y"))};
@@ -212,6 +191,14 @@ void ScenarioReader::read_planners(const YamlValue& planners, Scenario& s) {
   }
 }
 
+}  // namespace scenario_detail
+
+namespace {
+
+using scenario_detail::kRadPerDeg;
+using scenario_detail::OriginMap;
+using scenario_detail::ScenarioReader;
+
 // ---- writing ----
 
 // YAML double-quoted string (names and strings are free of control characters once validated).
@@ -250,6 +237,80 @@ std::string vec(Vec2 v) {
   return out;
 }
 
+std::string points_yaml(const std::vector<Vec2>& pts) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += vec(pts[i]);
+  }
+  return out + "]";
+}
+
+std::string trigger_v2(const TriggerSpec& t) {
+  using K = TriggerSpec::Kind;
+  switch (t.kind) {
+    case K::kDistance: return "{kind: distance, distance: " + num(t.distance) + "}";
+    case K::kPoint: return "{kind: point, point: " + vec(t.point) + ", distance: " + num(t.distance) + "}";
+    case K::kTime: return "{kind: time, time: " + num(t.time) + "}";
+    case K::kVisible: return "{kind: visible}";
+    case K::kRegion:
+      return "{kind: region, center: " + vec(t.region.c) + ", size: " + vec(t.region.size) + ", yaw_deg: " +
+             degrees(t.region.yaw) + "}";
+  }
+  return "{}";
+}
+
+void write_goal_v2(std::ostringstream& y, const RobotSpec& r) {
+  y << "  goal: {";
+  const GoalRegion* g = r.goal_region ? &*r.goal_region : nullptr;
+  if (g == nullptr || (!g->is_polygon && g->box.size.x == 0.0 && g->box.size.y == 0.0)) {
+    y << "x: " << num(r.goal.x) << ", y: " << num(r.goal.y);
+  } else if (g->is_polygon) {
+    y << "polygon: " << points_yaml(g->polygon);
+  } else {
+    y << "box: {center: " << vec(g->box.c) << ", size: " << vec(g->box.size) << ", yaw_deg: " << degrees(g->box.yaw) << "}";
+  }
+  if (g != nullptr && !std::isnan(g->heading))
+    y << ", heading_deg: " << degrees(g->heading) << ", heading_tolerance_deg: " << degrees(g->heading_tolerance);
+  y << "}\n";
+}
+
+void write_obstacle_v2(std::ostringstream& y, const Scenario& s, const ObstacleSpec& o) {
+  using SK = ShapeSpec::Kind;
+  y << "  - name: " << quoted(o.name) << "\n";
+  const bool trajectory = o.path && o.path->kind == PathMotion::Kind::kTrajectory;
+  if (!trajectory) y << "    center: " << vec(o.box.c) << "\n";
+  if (!(trajectory && !o.path->headings.empty())) y << "    yaw_deg: " << degrees(o.box.yaw) << "\n";
+  switch (o.shape.kind) {
+    case SK::kBox: y << "    shape: {kind: box, size: " << vec(o.box.size) << "}\n"; break;
+    case SK::kCircle: y << "    shape: {kind: circle, radius: " << num(o.shape.radius) << "}\n"; break;
+    case SK::kPolygon: y << "    shape: {kind: polygon, vertices: " << points_yaml(o.shape.points) << "}\n"; break;
+    case SK::kWall:
+      y << "    shape: {kind: wall, thickness: " << num(o.shape.thickness) << ", points: " << points_yaml(o.shape.points)
+        << "}\n";
+      break;
+  }
+  if (o.motion) {
+    y << "    motion: {kind: lateral, velocity: " << num(o.motion->velocity) << ", travel: " << num(o.motion->travel) << "}\n";
+  } else if (o.path && o.path->kind == PathMotion::Kind::kVelocity) {
+    y << "    motion: {kind: velocity, velocity: " << vec(o.path->velocity);
+    if (!std::isinf(o.path->duration)) y << ", duration: " << num(o.path->duration);
+    y << "}\n";
+  } else if (trajectory) {
+    const PathMotion& m = *o.path;
+    y << "    motion:\n      kind: trajectory\n      times: [";
+    for (std::size_t k = 0; k < m.times.size(); ++k) y << (k ? ", " : "") << num(m.times[k]);
+    y << "]\n      points: " << points_yaml(m.points) << "\n";
+    if (!m.headings.empty()) {
+      y << "      heading_deg: [";
+      for (std::size_t k = 0; k < m.headings.size(); ++k) y << (k ? ", " : "") << degrees(m.headings[k]);
+      y << "]\n";
+    }
+  }
+  if (o.shared_trigger >= 0) y << "    trigger: " << quoted(s.triggers[static_cast<std::size_t>(o.shared_trigger)].name) << "\n";
+  else if (o.trigger) y << "    trigger: " << trigger_v2(*o.trigger) << "\n";
+}
+
 }  // namespace
 
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& file_name) {
@@ -257,7 +318,7 @@ Scenario load_scenario_text(const std::string& yaml_text, const std::string& fil
   OriginMap origins;
   Scenario s;
   try {
-    ScenarioReader reader(origins);
+    scenario_detail::ScenarioReader reader(origins);
     s = reader.read(doc.root());
   } catch (const YAML::Exception& e) {
     // Not expected (the reader checks types before use); reported as bad input all the same.
@@ -282,6 +343,7 @@ std::string scenario_to_yaml(const Scenario& s) {
   std::ostringstream y;
   const RobotSpec& r = s.robot;
   y << "# Scenario written by occnav (scenario_to_yaml); keys are documented in scenarios/paper.yaml.\n";
+  if (s.format == 2) y << "format: 2\n";
   y << "name: " << quoted(s.name) << "\n";
   y << "seed: " << s.seed << "\n";
   y << "robot:\n";
@@ -297,18 +359,36 @@ std::string scenario_to_yaml(const Scenario& s) {
   y << "  v_ref: " << num(r.v_ref) << "\n";
   y << "  start: {x: " << num(r.start.p.x) << ", y: " << num(r.start.p.y) << ", theta_deg: "
     << degrees(r.start.theta) << "}\n";
-  y << "  goal: {x: " << num(r.goal.x) << ", y: " << num(r.goal.y) << "}\n";
   y << "  goal_tolerance: " << num(r.goal_tolerance) << "\n";
+  if (s.format == 2) write_goal_v2(y, r);
+  else y << "  goal: {x: " << num(r.goal.x) << ", y: " << num(r.goal.y) << "}\n";
   y << "sensor:\n";
   y << "  range: " << num(s.sensor.range) << "\n";
   y << "  fov_deg: " << degrees(s.sensor.fov) << "\n";
+  if (s.format == 2)
+    y << "  visibility: " << (s.sensor.visibility == VisibilityRule::kBoundary ? "boundary" : "centre") << "\n";
   y << "reference_path:\n";
   for (const Vec2& p : s.reference_path) y << "  - " << vec(p) << "\n";
   if (s.reference_path.empty()) y << "  []\n";
   y << "default_obstacle_size: " << vec(s.default_obstacle_size) << "\n";
   if (s.obstacles.empty()) y << "obstacles: []\n";
   else y << "obstacles:\n";
+  if (s.format == 2) {
+    for (const ObstacleSpec& o : s.obstacles) write_obstacle_v2(y, s, o);
+    if (!s.triggers.empty()) {
+      y << "triggers:\n";
+      for (const NamedTrigger& t : s.triggers) y << "  " << quoted(t.name) << ": " << trigger_v2(t.trigger) << "\n";
+    }
+    if (s.expect.collision || s.expect.success) {
+      y << "expect: {";
+      if (s.expect.collision) y << "collision: " << (*s.expect.collision ? "true" : "false");
+      if (s.expect.collision && s.expect.success) y << ", ";
+      if (s.expect.success) y << "success: " << (*s.expect.success ? "true" : "false");
+      y << "}\n";
+    }
+  }
   for (const ObstacleSpec& o : s.obstacles) {
+    if (s.format == 2) break;
     y << "  - {name: " << quoted(o.name) << ", center: " << vec(o.box.c) << ", size: " << vec(o.box.size)
       << ", yaw_deg: " << degrees(o.box.yaw);
     if (o.motion)

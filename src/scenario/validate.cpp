@@ -4,6 +4,7 @@
 #include <map>
 
 #include "occnav/scenario/loader.hpp"
+#include "occnav/scenario/shape.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "scenario_checks.hpp"
 
@@ -100,6 +101,67 @@ std::string line_note(const SourceLocation& where) {
   return where.line > 0 ? ", line " + std::to_string(where.line) : std::string();
 }
 
+void check_trigger(const Checker& c, const std::string& key, const TriggerSpec& t) {
+  using K = TriggerSpec::Kind;
+  if (t.kind == K::kDistance || t.kind == K::kPoint) c.number(key + ".distance", t.distance, NumberRange::non_negative(kMaxSize, "m"));
+  if (t.kind == K::kPoint) c.point(key + ".point", t.point);
+  if (t.kind == K::kTime) c.number(key + ".time", t.time, NumberRange::non_negative(kMaxTimeLimit, "s"));
+  if (t.kind == K::kRegion) {
+    c.point(key + ".center", t.region.c);
+    c.size(key + ".size", t.region.size);
+    c.angle(key + ".yaw_deg", t.region.yaw, NumberRange::closed(-360.0, 360.0, "deg"));
+  }
+}
+
+void check_convex(const Checker& c, const std::string& key, const std::vector<Vec2>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k) c.point(key + "[" + std::to_string(k) + "]", v[k]);
+  if (!polygon_is_convex_ccw(v))
+    c.fail(key, "must be a convex polygon, counter-clockwise, without repeated or collinear vertices, got " +
+                    c.shown(key, std::to_string(v.size()) + " vertices"));
+}
+
+// Format 2 parts of an obstacle: shape, path motion.
+void check_format2_obstacle(const Checker& c, const std::string& key, const ObstacleSpec& o) {
+  using SK = ShapeSpec::Kind;
+  const ShapeSpec& sh = o.shape;
+  if (sh.kind == SK::kCircle) c.number(key + ".shape.radius", sh.radius, NumberRange::positive(kMaxSize, "m"));
+  if (sh.kind == SK::kPolygon) check_convex(c, key + ".shape.vertices", sh.points);
+  if (sh.kind == SK::kWall) {
+    c.number(key + ".shape.thickness", sh.thickness, NumberRange::positive(kMaxSize, "m"));
+    for (std::size_t k = 0; k < sh.points.size(); ++k) {
+      const std::string pk = key + ".shape.points[" + std::to_string(k) + "]";
+      c.point(pk, sh.points[k]);
+      if (k > 0 && sh.points[k] == sh.points[k - 1]) c.fail(pk, "repeats the previous point (a segment of zero length), got " + c.shown(pk, "it"));
+    }
+  }
+  if (!o.path) return;
+  const PathMotion& m = *o.path;
+  if (m.kind == PathMotion::Kind::kVelocity) {
+    c.point(key + ".motion.velocity", m.velocity);
+    if (norm(m.velocity) > kMaxObstacleSpeed)
+      c.fail(key + ".motion.velocity", "speed " + format_number(norm(m.velocity)) + " m/s is above the limit of " +
+                                           format_number(kMaxObstacleSpeed) + " m/s, got " + c.shown(key + ".motion.velocity", "it"));
+    if (!std::isinf(m.duration)) c.number(key + ".motion.duration", m.duration, NumberRange::positive(kMaxTimeLimit, "s"));
+    return;
+  }
+  const std::string tk = key + ".motion.times";
+  for (std::size_t k = 0; k < m.times.size(); ++k) {
+    c.number(tk + "[" + std::to_string(k) + "]", m.times[k], NumberRange::non_negative(kMaxTimeLimit, "s"));
+    c.point(key + ".motion.points[" + std::to_string(k) + "]", m.points[k]);
+  }
+  if (m.times.front() != 0.0) c.fail(tk, "must start at 0 (times count from the trigger), got " + c.shown(tk, format_number(m.times.front())));
+  for (std::size_t k = 1; k < m.times.size(); ++k) {
+    if (!(m.times[k] > m.times[k - 1])) c.fail(tk, "must increase strictly, got " + c.shown(tk, "them"));
+    const double v = distance(m.points[k], m.points[k - 1]) / (m.times[k] - m.times[k - 1]);
+    if (v > kMaxObstacleSpeed)
+      c.fail(key + ".motion.points[" + std::to_string(k) + "]",
+             "the segment from point " + std::to_string(k - 1) + " needs " + format_number(v) + " m/s, above the limit of " +
+                 format_number(kMaxObstacleSpeed) + " m/s");
+  }
+  for (std::size_t k = 0; k < m.headings.size(); ++k)
+    c.angle(key + ".motion.heading_deg[" + std::to_string(k) + "]", m.headings[k], NumberRange::closed(-3600.0, 3600.0, "deg"));
+}
+
 }  // namespace
 
 bool valid_planner_name(const std::string& name) {
@@ -180,7 +242,10 @@ void check_scenario(const Scenario& s, const OriginMap* origins) {
                                 line_note(c.at(first_key)) + ")");
     }
     c.point(key + ".center", o.box.c);
+    if (s.format == 2) check_format2_obstacle(c, key, o);
     c.size(key + ".size", o.box.size);
+    if (o.trigger) check_trigger(c, key + ".trigger", *o.trigger);
+    if (o.shared_trigger >= static_cast<int>(s.triggers.size())) c.fail(key + ".trigger", "refers to a trigger that does not exist");
     c.angle(key + ".yaw_deg", o.box.yaw, NumberRange::closed(-360.0, 360.0, "deg"));
     if (o.motion) {
       c.number(key + ".motion.trigger_distance", o.motion->trigger_distance,
@@ -199,13 +264,36 @@ void check_scenario(const Scenario& s, const OriginMap* origins) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const ObstacleSpec& o = s.obstacles[i];
     const std::string key = "obstacles[" + std::to_string(i) + "]";
-    if (boxes_overlap(footprint, o.box))
+    std::vector<ShapePiece> pieces;
+    if (o.shape.kind != ShapeSpec::Kind::kBox) shape_pieces(o, obstacle_origin(o), pieces);
+    const bool plain = o.shape.kind == ShapeSpec::Kind::kBox;
+    if (plain ? boxes_overlap(footprint, o.box) : pieces_overlap_box(pieces, footprint))
       c.fail("robot.start", "the robot's start footprint " + describe_pose(r.start) + ", " +
                                 format_number(r.length) + " x " + format_number(r.width) +
                                 " m, overlaps obstacle '" + o.name + "' (" + key + line_note(c.at(key)) + ")");
-    if (o.box.contains(r.goal))
+    if (plain ? o.box.contains(r.goal) : pieces_contain(pieces, r.goal))
       c.fail("robot.goal", "goal (" + format_number(r.goal.x) + ", " + format_number(r.goal.y) +
                                ") is inside obstacle '" + o.name + "' (" + key + line_note(c.at(key)) + ")");
+  }
+
+  // ---- format 2: shared triggers, goal region ----
+  for (std::size_t k = 0; k < s.triggers.size(); ++k) {
+    const std::string key = "triggers." + s.triggers[k].name;
+    c.name(key, s.triggers[k].name, "trigger name");
+    check_trigger(c, key, s.triggers[k].trigger);
+  }
+  if (r.goal_region) {
+    const GoalRegion& g = *r.goal_region;
+    if (g.is_polygon) {
+      check_convex(c, "robot.goal.polygon", g.polygon);
+    } else if (g.box.size.x != 0.0 || g.box.size.y != 0.0) {
+      c.point("robot.goal.box.center", g.box.c);
+      c.size("robot.goal.box.size", g.box.size);
+    }
+    if (!std::isnan(g.heading)) {
+      c.angle("robot.goal.heading_deg", g.heading, NumberRange::closed(-360.0, 360.0, "deg"));
+      c.angle("robot.goal.heading_tolerance_deg", g.heading_tolerance, NumberRange{0.0, 180.0, true, false, "deg"});
+    }
   }
 
   // ---- simulation ----

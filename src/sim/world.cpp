@@ -44,21 +44,83 @@ b2PolygonShape exact_box(Vec2 size, Vec2 c, double yaw) {
   return shape;
 }
 
-// Records contacts that begin between the car and an obstacle.
+// Records contacts that begin between the car and an obstacle. An obstacle of several fixtures
+// (a wall, a polygon split into triangles) begins contact when its first fixture does.
 class CarContactListener final : public b2ContactListener {
  public:
   std::vector<ContactEvent>* sink = nullptr;
+  std::vector<int> touching;  // fixtures of each obstacle in contact with the car
   double t = 0.0;
 
   void BeginContact(b2Contact* contact) override {
-    b2Fixture* a = contact->GetFixtureA();
-    b2Fixture* b = contact->GetFixtureB();
-    const int ia = obstacle_of(a), ib = obstacle_of(b);
+    const int i = obstacle_in(contact);
+    if (i < 0) return;
+    if (touching[static_cast<std::size_t>(i)]++ == 0) sink->push_back({t, i});
+  }
+  void EndContact(b2Contact* contact) override {
+    const int i = obstacle_in(contact);
+    if (i >= 0 && touching[static_cast<std::size_t>(i)] > 0) --touching[static_cast<std::size_t>(i)];
+  }
+
+ private:
+  static int obstacle_in(b2Contact* contact) {
+    const int ia = obstacle_of(contact->GetFixtureA()), ib = obstacle_of(contact->GetFixtureB());
     // Exactly one side is the car (obstacle-obstacle pairs never touch: none is dynamic).
-    if ((ia < 0) == (ib < 0)) return;
-    sink->push_back({t, ia < 0 ? ib : ia});
+    if ((ia < 0) == (ib < 0)) return -1;
+    return ia < 0 ? ib : ia;
   }
 };
+
+// Fixtures of a non-box shape's pieces (given in the frame of the body they go on): a circle, a
+// convex polygon of at most b2_maxPolygonVertices (else a fan of triangles), a box per wall segment.
+void add_piece_fixtures(b2Body* body, const std::vector<ShapePiece>& pieces, b2FixtureDef fix) {
+  for (const ShapePiece& p : pieces) {
+    if (p.is_circle) {
+      b2CircleShape c;
+      c.m_p = to_b2(p.circle.c);
+      c.m_radius = static_cast<float>(p.circle.r);
+      fix.shape = &c;
+      body->CreateFixture(&fix);
+      continue;
+    }
+    const auto add_polygon = [&](const std::vector<Vec2>& v) {
+      b2Vec2 pts[b2_maxPolygonVertices];
+      for (std::size_t k = 0; k < v.size(); ++k) pts[k] = to_b2(v[k]);
+      b2PolygonShape shape;
+      shape.Set(pts, static_cast<int32>(v.size()));
+      shape.m_radius = 0.0f;
+      fix.shape = &shape;
+      body->CreateFixture(&fix);
+    };
+    if (p.polygon.size() <= static_cast<std::size_t>(b2_maxPolygonVertices)) {
+      add_polygon(p.polygon);
+    } else {
+      for (std::size_t k = 1; k + 1 < p.polygon.size(); ++k) add_polygon({p.polygon[0], p.polygon[k], p.polygon[k + 1]});
+    }
+  }
+}
+
+// Position on a trajectory `tau` seconds after its start: piecewise linear between waypoints,
+// held at the last one; `vel` gets the segment's velocity (0 once through), `yaw` the heading
+// interpolated the short way round (unchanged without headings).
+void trajectory_at(const PathMotion& m, double tau, double yaw0, Vec2& pos, Vec2& vel, double& yaw, bool& moving) {
+  const std::size_t n = m.times.size();
+  yaw = m.headings.empty() ? yaw0 : m.headings.back();
+  if (tau >= m.times[n - 1]) {
+    pos = m.points[n - 1];
+    vel = {};
+    moving = false;
+    return;
+  }
+  std::size_t k = static_cast<std::size_t>(std::upper_bound(m.times.begin(), m.times.end(), std::max(tau, 0.0)) - m.times.begin());
+  k = std::max<std::size_t>(k, 1) - 1;  // times[k] <= tau < times[k + 1]
+  const double span = m.times[k + 1] - m.times[k];
+  const double u = (std::max(tau, 0.0) - m.times[k]) / span;
+  pos = m.points[k] + (m.points[k + 1] - m.points[k]) * u;
+  vel = (m.points[k + 1] - m.points[k]) / span;
+  if (!m.headings.empty()) yaw = m.headings[k] + wrap_angle(m.headings[k + 1] - m.headings[k]) * u;
+  moving = true;
+}
 
 // Keeps the closest obstacle hit; callbacks come in no particular order, so the returned
 // fraction clips the ray to the best hit so far.
@@ -89,7 +151,20 @@ struct ObstacleState {
   double t_trigger = 0.0;      // time the mover started, s
   double displacement = 0.0;   // signed distance moved along `lateral`, m
   bool moving = false;         // started and not yet through its travel
+  // Format 2 obstacles (any shape, motion or trigger): the exact origin pose and velocity.
+  Pose pose;
+  Vec2 vel;
+  std::vector<ShapePiece> pieces;  // static non-box shapes: world pieces, built once
 };
+
+namespace {
+
+// True for obstacles the format 2 code paths handle; format 1 obstacles keep the original ones.
+bool is_v2(const ObstacleSpec& o) {
+  return o.shape.kind != ShapeSpec::Kind::kBox || o.path.has_value() || o.trigger.has_value() || o.shared_trigger >= 0;
+}
+
+}  // namespace
 
 struct World::Impl {
   Scenario scenario;             // own copy: the world never depends on the caller's lifetime
@@ -103,6 +178,10 @@ struct World::Impl {
   std::vector<ContactEvent> new_contacts;
   std::vector<int> new_triggers;
   double t = 0.0;
+  std::vector<char> v2;                      // per obstacle: is_v2
+  std::vector<double> shared_fired;          // per Scenario::triggers entry: fire time (NaN: not yet)
+  std::function<bool(const Pose&, int)> visible_test;
+  mutable std::vector<ShapePiece> scratch;
 
   explicit Impl(const Scenario& s) : scenario(s) { build(); }
 
@@ -112,19 +191,31 @@ struct World::Impl {
     b2->SetContinuousPhysics(false);  // nothing is solved, time of impact would be wasted work
     b2->SetContactListener(&listener);
     listener.sink = &new_contacts;
+    listener.touching.assign(scenario.obstacles.size(), 0);
     new_contacts.clear();
     new_triggers.clear();
     t = 0.0;
 
     obstacles.assign(scenario.obstacles.size(), ObstacleState{});
+    v2.assign(scenario.obstacles.size(), 0);
+    shared_fired.assign(scenario.triggers.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+      const ObstacleSpec& o = scenario.obstacles[i];
+      v2[i] = is_v2(o) ? 1 : 0;
+      obstacles[i].pose = obstacle_origin(o);
+      if (o.path && o.path->kind == PathMotion::Kind::kTrajectory) {
+        obstacles[i].pose.p = o.path->points.front();
+        if (!o.path->headings.empty()) obstacles[i].pose.theta = o.path->headings.front();
+      }
+    }
     movers.clear();
     std::vector<Aabb> static_boxes;
     std::vector<int> static_ids;
     for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-      if (scenario.obstacles[i].motion) {
+      if (scenario.obstacles[i].is_mover()) {
         movers.push_back(static_cast<int>(i));
       } else {
-        static_boxes.push_back(Aabb::of(scenario.obstacles[i].box));
+        static_boxes.push_back(Aabb::of(v2[i] ? box(static_cast<int>(i)) : scenario.obstacles[i].box));
         static_ids.push_back(static_cast<int>(i));
       }
     }
@@ -139,7 +230,25 @@ struct World::Impl {
       ObstacleState& st = obstacles[i];
       b2FixtureDef fix;
       fix.userData.pointer = obstacle_tag(static_cast<int>(i));
-      if (!spec.motion) {
+      if (v2[i] && spec.shape.kind != ShapeSpec::Kind::kBox) {
+        b2Body* body = ground;
+        if (spec.is_mover()) {
+          b2BodyDef def;
+          def.type = b2_kinematicBody;
+          def.allowSleep = false;
+          if (spec.motion) st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
+          def.position = to_b2(st.pose.p);
+          def.angle = static_cast<float>(st.pose.theta);
+          body = b2->CreateBody(&def);
+        }
+        st.body = body;
+        std::vector<ShapePiece> pieces;
+        shape_pieces(spec, spec.is_mover() ? Pose{} : st.pose, pieces);
+        add_piece_fixtures(body, pieces, fix);
+        if (!spec.is_mover()) st.pieces = std::move(pieces);
+        continue;
+      }
+      if (!spec.is_mover()) {
         const b2PolygonShape shape = exact_box(spec.box.size, spec.box.c, spec.box.yaw);
         fix.shape = &shape;
         st.body = ground;
@@ -149,9 +258,9 @@ struct World::Impl {
       b2BodyDef def;
       def.type = b2_kinematicBody;
       def.allowSleep = false;
-      st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
-      def.position = to_b2(spec.box.c);
-      def.angle = static_cast<float>(spec.box.yaw);
+      if (spec.motion) st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
+      def.position = to_b2(st.pose.p);
+      def.angle = static_cast<float>(st.pose.theta);
       st.body = b2->CreateBody(&def);
       const b2PolygonShape shape = exact_box(spec.box.size);
       fix.shape = &shape;
@@ -176,6 +285,8 @@ struct World::Impl {
   }
 
   OrientedBox box(int i) const {
+    if (v2[static_cast<std::size_t>(i)])
+      return shape_bounds(scenario.obstacles[static_cast<std::size_t>(i)], obstacles[static_cast<std::size_t>(i)].pose);
     OrientedBox b = scenario.obstacles[static_cast<std::size_t>(i)].box;
     b.c += obstacles[static_cast<std::size_t>(i)].lateral * obstacles[static_cast<std::size_t>(i)].displacement;
     return b;
@@ -183,6 +294,7 @@ struct World::Impl {
 
   Vec2 velocity(int i) const {
     const ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
+    if (v2[static_cast<std::size_t>(i)]) return st.moving ? st.vel : Vec2{};
     if (!st.moving) return {};
     return st.lateral * scenario.obstacles[static_cast<std::size_t>(i)].motion->velocity;
   }
@@ -190,18 +302,70 @@ struct World::Impl {
   // Mover state at time t, from its trigger time (exact, no accumulation).
   void update_mover(int i) {
     ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
-    const LateralMotion& m = *scenario.obstacles[static_cast<std::size_t>(i)].motion;
+    const ObstacleSpec& spec = scenario.obstacles[static_cast<std::size_t>(i)];
     if (!st.triggered) return;
+    if (spec.path) {
+      const PathMotion& pm = *spec.path;
+      const double tau = t - st.t_trigger;
+      if (pm.kind == PathMotion::Kind::kVelocity) {
+        const double tc = std::min(tau, pm.duration);
+        st.pose.p = spec.box.c + pm.velocity * tc;
+        st.vel = pm.velocity;
+        st.moving = tau < pm.duration && squared_norm(pm.velocity) > 0.0;
+      } else {
+        trajectory_at(pm, tau, spec.box.yaw, st.pose.p, st.vel, st.pose.theta, st.moving);
+      }
+      return;
+    }
+    const LateralMotion& m = *spec.motion;
     const double speed = std::abs(m.velocity);
     const double travelled = speed * (t - st.t_trigger);
     const double dist = std::min(travelled, m.travel);
     st.displacement = std::copysign(dist, m.velocity);
     st.moving = speed > 0.0 && travelled < m.travel;
+    if (v2[static_cast<std::size_t>(i)]) {
+      st.pose.p = spec.box.c + st.lateral * st.displacement;
+      st.vel = st.lateral * m.velocity;
+    }
+  }
+
+  // Pieces of obstacle i at its current place (static ones: built once).
+  const std::vector<ShapePiece>& pieces(int i) const {
+    const ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
+    if (!st.pieces.empty()) return st.pieces;
+    shape_pieces(scenario.obstacles[static_cast<std::size_t>(i)], st.pose, scratch);
+    return scratch;
+  }
+
+  // Distance from a point to obstacle i's shape at its current place, m.
+  double shape_distance(int i, Vec2 p) const {
+    if (!v2[static_cast<std::size_t>(i)] || scenario.obstacles[static_cast<std::size_t>(i)].shape.kind == ShapeSpec::Kind::kBox)
+      return box(i).distance_to(p);
+    return pieces_point_distance(pieces(i), p);
+  }
+
+  // Whether a format 2 trigger's condition holds for obstacle i (-1: none) with the car at `car`.
+  bool condition(const TriggerSpec& tr, int i, const Pose& car_at) const {
+    using K = TriggerSpec::Kind;
+    switch (tr.kind) {
+      case K::kDistance: return i >= 0 && shape_distance(i, car_at.p) <= tr.distance;
+      case K::kPoint: return distance(car_at.p, tr.point) <= tr.distance;
+      case K::kTime: return t >= tr.time - 1e-9;
+      case K::kVisible: return i >= 0 && visible_test && visible_test(car_at, i);
+      case K::kRegion: return tr.region.contains(car_at.p);
+    }
+    return false;
   }
 
   // Puts every kinematic body where its exact state says (Box2D integrates them during Step).
   void place_movers() {
     for (const int i : movers) {
+      if (v2[static_cast<std::size_t>(i)]) {
+        const ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
+        st.body->SetTransform(to_b2(st.pose.p), static_cast<float>(st.pose.theta));
+        st.body->SetLinearVelocity(to_b2(velocity(i)));
+        continue;
+      }
       const OrientedBox b = box(i);
       obstacles[static_cast<std::size_t>(i)].body->SetTransform(to_b2(b.c), static_cast<float>(b.yaw));
       obstacles[static_cast<std::size_t>(i)].body->SetLinearVelocity(to_b2(velocity(i)));
@@ -220,11 +384,44 @@ void World::step(double dt, const Pose& car_pose, Vec2 car_velocity) {
   w.new_triggers.clear();
   w.t += dt;
 
+  // Shared triggers: a distance or visibility condition holds when it holds for any member.
+  for (std::size_t k = 0; k < w.scenario.triggers.size(); ++k) {
+    if (!std::isnan(w.shared_fired[k])) continue;
+    const TriggerSpec& tr = w.scenario.triggers[k].trigger;
+    bool fire = false;
+    if (tr.kind == TriggerSpec::Kind::kDistance || tr.kind == TriggerSpec::Kind::kVisible) {
+      for (const int mi : w.movers)
+        if (w.scenario.obstacles[static_cast<std::size_t>(mi)].shared_trigger == static_cast<int>(k) &&
+            w.condition(tr, mi, car_pose)) {
+          fire = true;
+          break;
+        }
+    } else {
+      fire = w.condition(tr, -1, car_pose);
+    }
+    if (fire) w.shared_fired[k] = w.t;
+  }
+
   // Start movers whose trigger the car's centre has reached, then bring every mover to time t.
   for (const int mi : w.movers) {
     const auto i = static_cast<std::size_t>(mi);
     const ObstacleSpec& spec = w.scenario.obstacles[i];
     ObstacleState& st = w.obstacles[i];
+    if (w.v2[i]) {
+      bool start = false;
+      if (!st.triggered) {
+        if (spec.shared_trigger >= 0) start = !std::isnan(w.shared_fired[static_cast<std::size_t>(spec.shared_trigger)]);
+        else if (spec.trigger) start = w.condition(*spec.trigger, mi, car_pose);
+        else start = w.shape_distance(mi, car_pose.p) <= (spec.motion ? spec.motion->trigger_distance : 2.0);
+      }
+      if (start) {
+        st.triggered = true;
+        st.t_trigger = w.t;
+        w.new_triggers.push_back(mi);
+      }
+      w.update_mover(mi);
+      continue;
+    }
     if (!st.triggered && w.box(static_cast<int>(i)).distance_to(car_pose.p) <= spec.motion->trigger_distance) {
       st.triggered = true;
       st.t_trigger = w.t;
@@ -256,6 +453,23 @@ void World::step(double dt, const Pose& car_pose, Vec2 car_velocity) {
 double World::time() const { return impl_->t; }
 int World::obstacle_count() const { return static_cast<int>(impl_->obstacles.size()); }
 OrientedBox World::obstacle_box(int i) const { return impl_->box(i); }
+Pose World::obstacle_pose(int i) const {
+  if (impl_->v2[static_cast<std::size_t>(i)]) return impl_->obstacles[static_cast<std::size_t>(i)].pose;
+  const OrientedBox b = impl_->box(i);
+  return {b.c, b.yaw};
+}
+bool World::obstacle_is_box(int i) const {
+  return impl_->scenario.obstacles[static_cast<std::size_t>(i)].shape.kind == ShapeSpec::Kind::kBox;
+}
+const ObstacleSpec& World::obstacle_spec(int i) const { return impl_->scenario.obstacles[static_cast<std::size_t>(i)]; }
+void World::obstacle_pieces(int i, std::vector<ShapePiece>& out) const {
+  if (!impl_->v2[static_cast<std::size_t>(i)]) {
+    shape_pieces(impl_->scenario.obstacles[static_cast<std::size_t>(i)], obstacle_pose(i), out);
+    return;
+  }
+  out = impl_->pieces(i);
+}
+void World::set_visibility_test(std::function<bool(const Pose&, int)> test) { impl_->visible_test = std::move(test); }
 Vec2 World::obstacle_velocity(int i) const { return impl_->velocity(i); }
 bool World::obstacle_triggered(int i) const { return impl_->obstacles[static_cast<std::size_t>(i)].triggered; }
 
@@ -287,7 +501,9 @@ double World::clearance(const OrientedBox& footprint, int* nearest) const {
   // Keeps the smallest (distance, index) pair: the lowest index among equal distances, as a
   // plain loop over the obstacles in index order would.
   const auto consider = [&](int i) {
-    const double d = box_distance(footprint, w.box(i));
+    const double d = w.scenario.obstacles[static_cast<std::size_t>(i)].shape.kind != ShapeSpec::Kind::kBox
+                         ? pieces_box_distance(w.pieces(i), footprint)
+                         : box_distance(footprint, w.box(i));
     if (d < best || (d == best && i < best_i)) {
       best = d;
       best_i = i;

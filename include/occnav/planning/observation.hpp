@@ -11,11 +11,21 @@
 
 namespace occnav {
 
+// A convex piece of an obstacle of another shape than a box: its bounding box and the radius of
+// the circle around that box's centre that holds the piece (a circle piece: its own radius).
+struct ObstaclePart {
+  OrientedBox box;
+  double bound_r = 0.0;
+};
+
 struct VisibleObstacle {
   int id = -1;             // stable index of the obstacle in the scenario
-  OrientedBox box;         // current box
+  OrientedBox box;         // current box (another shape: its bounding box)
   Circle bound;            // bounding circle (centre = box centre), eq. (Gobs) uses it
   Vec2 velocity;           // current velocity, m/s (0 for static ones)
+  // Empty for a box; otherwise the shape's pieces (a circle, a convex polygon, one per wall
+  // segment), each moving with `velocity`. Planners cover each piece with circles.
+  std::vector<ObstaclePart> parts;
 };
 
 struct Observation {

@@ -93,6 +93,10 @@ struct OccludedRegion {
 // 30 m × 0.5 m wall becomes 60 circles of 0.35 m instead of one of 15 m. Ordered along the long
 // axis; `out` is cleared.
 void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out);
+// Circles whose union contains a visible obstacle: box_cover of its box, or, for another shape,
+// box_cover of each of its parts in order (a circle part is its own single circle). `out` is
+// cleared.
+void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out);
 
 // Builds the region for one circle seen from `robot` (whatever the selection rule says).
 // Precondition for a meaningful cone: !tangent_lines(...).robot_inside; otherwise the region is
@@ -113,7 +117,8 @@ bool point_in_occluded_region(const OccludedRegion& region, Vec2 p_world);
 
 // True when the point is within the sensor's range (‖p − robot‖ ≤ range) and field of view
 // (|wrap(atan2 − θ)| ≤ fov/2) and the segment from the robot's centre to it touches no visible
-// obstacle's bounding circle (Assumption 1's ray test, with circles). A point inside a visible
+// obstacle's bounding circle (Assumption 1's ray test, with circles; an obstacle of another
+// shape: any of its parts' circles). A point inside a visible
 // obstacle's circle is therefore not visible. `ignore_id` (≥ 0) skips the obstacle with that id,
 // e.g. to ask whether an obstacle's own centre is visible.
 bool is_point_visible(const Pose& robot, const SensorSpec& sensor, const std::vector<VisibleObstacle>& obstacles,

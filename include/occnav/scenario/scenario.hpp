@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -14,6 +15,19 @@
 #include "occnav/core/geometry.hpp"
 
 namespace occnav {
+
+// Format 2 goal region: a box or a convex polygon (world frame) containing the car's centre,
+// and optionally a heading within `heading_tolerance` of `heading` (both rad; NaN: any heading).
+struct GoalRegion {
+  bool is_polygon = false;
+  OrientedBox box;                 // when !is_polygon
+  std::vector<Vec2> polygon;       // when is_polygon: convex, counter-clockwise
+  double radius = 0.0;             // a point goal with a heading: box.size is 0, the circle of this radius
+  double heading = std::numeric_limits<double>::quiet_NaN();
+  double heading_tolerance = std::numeric_limits<double>::quiet_NaN();
+  bool contains(const Pose& pose) const;
+  Vec2 centre() const;
+};
 
 // The simulated car: kinematic Ackermann (bicycle) model with limits. The planning model is the
 // unicycle of eq. (ctrl system detail); the car turns its (v, ω) into a steering angle.
@@ -29,8 +43,11 @@ struct RobotSpec {
   double max_decel = 4.0;         // braking limit (positive number), m/s²
   double v_ref = 1.8;             // reference speed, m/s (paper: 1.8)
   Pose start;                     // start pose (at rest)
-  Vec2 goal;                      // goal position, m
-  double goal_tolerance = 0.5;    // success radius around the goal, m
+  Vec2 goal;                      // goal position, m (the planners' target; a region's centre)
+  double goal_tolerance = 0.5;    // success radius around the goal, m (point goals)
+  // Format 2: a goal region the car's centre must reach (replaces the tolerance circle), with an
+  // optional heading condition.
+  std::optional<GoalRegion> goal_region;
 
   // Radius of the circle around the car's centre that contains its footprint, m.
   double bounding_radius() const { return 0.5 * std::hypot(length, width); }
@@ -40,9 +57,16 @@ struct RobotSpec {
 
 // Range-and-angle sensor; visibility follows Assumption 1 (an obstacle is seen when its centre
 // is in the field of view and the ray to the centre hits it first).
+// What "seen" means for an obstacle (format 2 `sensor.visibility`): the ray to its reference
+// point (box, circle: centre; polygon: vertex mean; wall: midpoint of its longest segment) hits
+// it first (kCentre, Assumption 1), or the ray to any of its sampled boundary points does
+// (kBoundary; see shape.hpp for the samples).
+enum class VisibilityRule { kCentre, kBoundary };
+
 struct SensorSpec {
   double range = 12.0;            // m
   double fov = 2.0 * kPi / 3.0;   // full field-of-view angle, rad (centred on the heading)
+  VisibilityRule visibility = VisibilityRule::kCentre;
 };
 
 // Optional lateral motion of an obstacle: it starts moving when the robot's centre comes within
@@ -55,11 +79,63 @@ struct LateralMotion {
   double travel = 4.0;            // distance before it stops, m
 };
 
+// Format 2 shapes. Coordinates are in the obstacle's own frame: origin at `ObstacleSpec::box.c`,
+// rotated by `box.yaw` (a mover's frame follows its motion).
+struct ShapeSpec {
+  enum class Kind { kBox, kCircle, kPolygon, kWall };
+  Kind kind = Kind::kBox;          // kBox: `ObstacleSpec::box` itself (format 1)
+  double radius = 0.0;             // kCircle, m
+  std::vector<Vec2> points;        // kPolygon: convex, counter-clockwise; kWall: polyline, m
+  double thickness = 0.0;          // kWall: full thickness of every segment, m
+};
+
+// When a format 2 mover starts (format 1 movers: LateralMotion::trigger_distance).
+struct TriggerSpec {
+  enum class Kind { kDistance, kPoint, kTime, kVisible, kRegion };
+  Kind kind = Kind::kDistance;
+  double distance = 2.0;           // kDistance: robot centre to the obstacle's shape; kPoint: to `point`, m
+  Vec2 point;                      // kPoint
+  double time = 0.0;               // kTime: simulation time, s
+  OrientedBox region;              // kRegion: the robot's centre enters it
+};
+
+// A trigger several movers share (format 2 `triggers:`); distance and visibility conditions hold
+// when they hold for any of the movers that use it.
+struct NamedTrigger {
+  std::string name;
+  TriggerSpec trigger;
+  SourceLocation where;
+};
+
+// Format 2 motions besides the lateral one. Times count from the trigger.
+struct PathMotion {
+  enum class Kind { kVelocity, kTrajectory };
+  Kind kind = Kind::kVelocity;
+  Vec2 velocity;                                               // kVelocity, m/s
+  double duration = std::numeric_limits<double>::infinity();   // kVelocity: then it stops, s
+  std::vector<double> times;       // kTrajectory: strictly increasing, times[0] = 0, s
+  std::vector<Vec2> points;        // kTrajectory: origin positions (world), points[0] = start
+  std::vector<double> headings;    // kTrajectory: yaw at each point, rad (empty: yaw unchanged)
+};
+
 struct ObstacleSpec {
   std::string name;
-  OrientedBox box;                       // centre, full size, yaw
-  std::optional<LateralMotion> motion;   // absent: static
+  OrientedBox box;                       // centre, full size, yaw (non-box shapes: origin, bounds' size, yaw)
+  std::optional<LateralMotion> motion;   // absent: static (unless `path`)
   SourceLocation where;                  // for messages that name the obstacle's entry
+  // ---- format 2 ----
+  ShapeSpec shape;
+  std::optional<PathMotion> path;        // constant velocity or trajectory
+  std::optional<TriggerSpec> trigger;    // own trigger (replaces motion->trigger_distance)
+  int shared_trigger = -1;               // index into Scenario::triggers, or -1
+
+  bool is_mover() const { return motion.has_value() || path.has_value(); }
+};
+
+// Format 2 `expect:`: the outcome a scene declares, for gates (absent: not declared).
+struct ExpectSpec {
+  std::optional<bool> collision;
+  std::optional<bool> success;
 };
 
 struct SimSpec {
@@ -92,6 +168,10 @@ struct Scenario {
   std::uint64_t seed = 1;
   // Planner parameter overrides, per planner name ("*" applies to every planner that has the key).
   std::map<std::string, std::vector<ParamOverride>> planner_params;
+  // ---- format 2 ----
+  int format = 1;
+  std::vector<NamedTrigger> triggers;
+  ExpectSpec expect;
 };
 
 // Lateral axis of the reference path at the projection of `p`: left unit normal (paper: +y).

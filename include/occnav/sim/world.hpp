@@ -3,12 +3,14 @@
 // vehicle model, so Box2D reports its contacts with every obstacle. A contact is a collision.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "occnav/core/geometry.hpp"
 #include "occnav/scenario/scenario.hpp"
+#include "occnav/scenario/shape.hpp"
 
 namespace occnav {
 
@@ -42,10 +44,19 @@ class World {
 
   double time() const;
   int obstacle_count() const;
-  OrientedBox obstacle_box(int i) const;      // current box
+  OrientedBox obstacle_box(int i) const;      // current box (a non-box shape: its bounding box)
+  Pose obstacle_pose(int i) const;            // current origin pose (a box: centre and yaw)
+  // True when obstacle i is a plain box (its box is its shape).
+  bool obstacle_is_box(int i) const;
+  const ObstacleSpec& obstacle_spec(int i) const;
+  // The convex pieces of obstacle i at its current place (shape.hpp).
+  void obstacle_pieces(int i, std::vector<ShapePiece>& out) const;
   Vec2 obstacle_velocity(int i) const;        // current velocity, m/s
   bool obstacle_triggered(int i) const;       // a mover that has started
   double obstacle_trigger_time(int i) const;  // when a mover started, s (NaN before / static)
+  // The test a `visible` trigger (format 2) uses: true when obstacle i is seen from the pose.
+  // Perception sets it (the episode wires it); without it such triggers never fire.
+  void set_visibility_test(std::function<bool(const Pose&, int)> test);
   // Movers that started during the last step, in index order.
   const std::vector<int>& new_triggers() const;
   // Contacts that began during the last step, one per obstacle, sorted by obstacle index.

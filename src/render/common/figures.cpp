@@ -98,7 +98,7 @@ std::vector<double> hidden_mover_appearances(const Scenario& scenario, const Epi
   std::vector<double> times;
   for (const EpisodeEvent& e : record.events)
     if (e.kind == EventKind::kFirstSeen && e.obstacle >= 0 && e.obstacle < static_cast<int>(scenario.obstacles.size()) &&
-        scenario.obstacles[e.obstacle].motion)
+        scenario.obstacles[e.obstacle].is_mover())
       times.push_back(e.t);
   std::sort(times.begin(), times.end());
   return times;

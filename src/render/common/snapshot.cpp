@@ -43,7 +43,7 @@ std::vector<SnapshotMoment> event_snapshot_times(const Scenario& scenario, const
   bool collision = false;
   for (const EpisodeEvent& e : record.events) {
     const bool mover = e.obstacle >= 0 && e.obstacle < static_cast<int>(scenario.obstacles.size()) &&
-                       scenario.obstacles[e.obstacle].motion.has_value();
+                       scenario.obstacles[e.obstacle].is_mover();
     if (e.kind == EventKind::kFirstSeen && mover) out.push_back({e.t, "first sight of hidden mover " + name(e.obstacle)});
     if (e.kind == EventKind::kCollision && !collision) {
       out.push_back({e.t, "collision with " + name(e.obstacle)});
