@@ -58,6 +58,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(PNG)
 find_package(PkgConfig)
 
@@ -105,8 +106,9 @@ occnav_layer(occnav_planning DIRS planning DEPS occnav_base Eigen3::Eigen TBB::t
 occnav_layer(occnav_planners DIRS planners DEPS occnav_planning)
 occnav_layer(occnav_episode DIRS episode DEPS occnav_sim occnav_planners nlohmann_json::nlohmann_json)
 occnav_layer(occnav_sweep DIRS sweep DEPS occnav_episode SQLite::SQLite3 TBB::tbb)
+occnav_layer(occnav_import DIRS import DEPS occnav_sim pugixml::pugixml)
 add_library(occnav_core INTERFACE)
-target_link_libraries(occnav_core INTERFACE occnav_sweep)
+target_link_libraries(occnav_core INTERFACE occnav_sweep occnav_import)
 add_library(occnav::core ALIAS occnav_core)
 
 # ---- renderer: OSMesa when present, otherwise a stub that reports "unavailable" ----

@@ -13,7 +13,8 @@ OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyam
   libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev
   ffmpeg chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
-  slurm-wlm munge)
+  slurm-wlm munge
+  libpugixml-dev)
 
 occnav_install_packages() {
   local missing=()

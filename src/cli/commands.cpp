@@ -16,12 +16,13 @@ Command make_generate_command();
 Command make_render_command();
 Command make_benchmark_command();
 Command make_report_command();
+Command make_import_command();
 
 std::vector<Command> all_commands() {
   return {make_run_command(), make_validate_command(), make_planners_command(), make_compare_command(),
           make_sweep_command(), make_merge_command(), make_table_command(), make_check_command(),
           make_reproduce_command(), make_generate_command(), make_render_command(), make_benchmark_command(),
-          make_report_command()};
+          make_report_command(), make_import_command()};
 }
 
 }  // namespace occnav::cli
