@@ -241,6 +241,104 @@ CASES = [
 ]
 
 # Files without expectation headers (their content cannot carry comments).
+# ---- format 2 (shapes, motions, triggers, goal regions, expect) ----
+BASE2 = """format: 2
+name: bad-example-2
+robot:
+  start: {x: 0.0, y: 0.0, theta_deg: 0}
+  goal: {x: 20.0, y: 0.0}
+obstacles:
+  - name: pillar
+    center: [8.0, 2.0]
+    shape: {kind: circle, radius: 0.5}
+  - name: block
+    center: [12.0, 2.5]
+    shape: {kind: polygon, vertices: [[-1, -1], [1, -1], [1, 1], [-1, 1]]}
+  - name: kerb
+    shape: {kind: wall, thickness: 0.2, points: [[0, -2], [20, -2]]}
+  - name: walker
+    center: [14.0, 2.0]
+    motion: {kind: velocity, velocity: [0, -0.8], duration: 4}
+    trigger: {kind: time, time: 1.0}
+  - name: cart
+    motion: {kind: trajectory, times: [0, 2, 4], points: [[16, 3], [16, 1], [17, 1]]}
+    trigger: go
+triggers:
+  go: {kind: region, center: [10, 0], size: [2, 2]}
+expect: {collision: false, success: true}
+"""
+
+
+def edit2(old, new):
+    assert old in BASE2, old
+    return BASE2.replace(old, new, 1)
+
+
+CASES += [
+    ("f2-format-3.yaml", "format 2 file: a format number that does not exist",
+     edit2("format: 2", "format: 3"), "format: 3", ["'format'", "3"]),
+    ("f2-shape-kind-unknown.yaml", "format 2: an unknown shape kind",
+     edit2("kind: circle", "kind: star"), "shape: {kind: star", ["obstacles[0].shape.kind", "unknown shape kind 'star'"]),
+    ("f2-circle-radius-negative.yaml", "format 2: a circle of negative radius",
+     edit2("radius: 0.5", "radius: -0.5"), "shape: {kind: circle, radius: -0.5", ["obstacles[0].shape.radius", "-0.5"]),
+    ("f2-polygon-not-convex.yaml", "format 2: a polygon that is not convex",
+     edit2("[[-1, -1], [1, -1], [1, 1], [-1, 1]]", "[[-1, -1], [1, -1], [0, -0.5], [1, 1], [-1, 1]]"),
+     "shape: {kind: polygon", ["obstacles[1].shape.vertices", "convex"]),
+    ("f2-polygon-two-vertices.yaml", "format 2: a polygon of two vertices",
+     edit2("[[-1, -1], [1, -1], [1, 1], [-1, 1]]", "[[-1, -1], [1, -1]]"), "shape: {kind: polygon",
+     ["obstacles[1].shape.vertices", "needs 3"]),
+    ("f2-wall-zero-thickness.yaml", "format 2: a wall of zero thickness",
+     edit2("thickness: 0.2", "thickness: 0"), "shape: {kind: wall", ["obstacles[2].shape.thickness", "0"]),
+    ("f2-wall-repeated-point.yaml", "format 2: a wall with a segment of zero length",
+     edit2("[[0, -2], [20, -2]]", "[[0, -2], [0, -2], [20, -2]]"), "shape: {kind: wall",
+     ["obstacles[2].shape.points[1]", "zero length"]),
+    ("f2-size-with-circle.yaml", "format 2: `size` given for a circle",
+     edit2("    shape: {kind: circle, radius: 0.5}\n", "    shape: {kind: circle, radius: 0.5}\n    size: [1, 1]\n"),
+     "    size: [1, 1]", ["obstacles[0].size", "for boxes"]),
+    ("f2-motion-kind-unknown.yaml", "format 2: an unknown motion kind",
+     edit2("kind: velocity", "kind: teleport"), "motion: {kind: teleport", ["obstacles[3].motion.kind", "teleport"]),
+    ("f2-velocity-too-fast.yaml", "format 2: a constant velocity above the obstacle speed limit",
+     edit2("velocity: [0, -0.8]", "velocity: [0, -80]"), "motion: {kind: velocity", ["obstacles[3].motion.velocity", "above the limit"]),
+    ("f2-trajectory-times-start.yaml", "format 2: trajectory times that do not start at 0",
+     edit2("times: [0, 2, 4]", "times: [1, 2, 4]"), "motion: {kind: trajectory", ["obstacles[4].motion.times", "start at 0"]),
+    ("f2-trajectory-times-decrease.yaml", "format 2: trajectory times that decrease",
+     edit2("times: [0, 2, 4]", "times: [0, 4, 2]"), "motion: {kind: trajectory", ["obstacles[4].motion.times", "increase"]),
+    ("f2-trajectory-count-mismatch.yaml", "format 2: fewer points than times",
+     edit2("points: [[16, 3], [16, 1], [17, 1]]", "points: [[16, 3], [16, 1]]"), "motion: {kind: trajectory",
+     ["obstacles[4].motion.points", "one point per time"]),
+    ("f2-trajectory-center-differs.yaml", "format 2: a trajectory mover whose center is not its first point",
+     edit2("  - name: cart\n", "  - name: cart\n    center: [0, 9]\n"), "    center: [0, 9]",
+     ["obstacles[4].center", "first point"]),
+    ("f2-trigger-unknown-name.yaml", "format 2: a trigger name not under triggers:",
+     edit2("trigger: go", "trigger: stop"), "trigger: stop", ["obstacles[4].trigger", "no trigger named 'stop'"]),
+    ("f2-trigger-kind-unknown.yaml", "format 2: an unknown trigger kind",
+     edit2("trigger: {kind: time, time: 1.0}", "trigger: {kind: sound}"), "trigger: {kind: sound}",
+     ["obstacles[3].trigger.kind", "unknown trigger kind 'sound'"]),
+    ("f2-trigger-time-negative.yaml", "format 2: a time trigger before the start",
+     edit2("time: 1.0", "time: -1.0"), "trigger: {kind: time", ["obstacles[3].trigger.time", "-1.0"]),
+    ("f2-trigger-on-static.yaml", "format 2: a trigger on an obstacle without a motion",
+     edit2("    shape: {kind: circle, radius: 0.5}\n", "    shape: {kind: circle, radius: 0.5}\n    trigger: {kind: time, time: 1}\n"),
+     "    trigger: {kind: time, time: 1}", ["obstacles[0].trigger", "needs a motion"]),
+    ("f2-goal-two-forms.yaml", "format 2: a goal given as a point and a box",
+     edit2("goal: {x: 20.0, y: 0.0}", "goal: {x: 20.0, y: 0.0, box: {center: [20, 0], size: [2, 2]}}"),
+     "  goal: {x: 20.0", ["robot.goal", "exactly one of"]),
+    ("f2-goal-heading-alone.yaml", "format 2: a goal heading without its tolerance",
+     edit2("goal: {x: 20.0, y: 0.0}", "goal: {x: 20.0, y: 0.0, heading_deg: 90}"), "  goal: {x: 20.0",
+     ["robot.goal", "go together"]),
+    ("f2-goal-in-circle.yaml", "format 2: the goal inside a circle obstacle",
+     edit2("goal: {x: 20.0, y: 0.0}", "goal: {x: 8.2, y: 2.1}"), "  goal: {x: 8.2", ["robot.goal", "inside obstacle 'pillar'"]),
+    ("f2-start-on-wall.yaml", "format 2: the start footprint on a wall",
+     edit2("[[0, -2], [20, -2]]", "[[-5, 0.1], [20, 0.1]]"), "  start: {x: 0.0", ["robot.start", "overlaps obstacle 'kerb'"]),
+    ("f2-expect-not-bool.yaml", "format 2: an expect value that is not true/false",
+     edit2("collision: false", "collision: maybe"), "expect: {collision: maybe", ["expect.collision", "maybe"]),
+    ("f2-visibility-unknown.yaml", "format 2: an unknown visibility rule",
+     edit2("obstacles:\n", "sensor: {visibility: edges}\nobstacles:\n"), "sensor: {visibility: edges}",
+     ["sensor.visibility", "edges"]),
+    ("f2-key-in-format-1.yaml", "a format 2 key (shape) in a format 1 file",
+     edit("- {name: Obs1, center: [8.0, 2.0]}", "- {name: Obs1, center: [8.0, 2.0], shape: {kind: circle, radius: 1}}"),
+     "  - {name: Obs1", ["obstacles[0]", "shape"]),
+]
+
 RAW = [
     ("empty.yaml", "an empty file (0 bytes)", b""),
     ("binary-png.yaml", "binary content (a PNG signature and bytes)",
