@@ -32,6 +32,7 @@ occnav_unit_tests(sweep occnav_sweep)
 occnav_unit_tests(render occnav_render)
 occnav_unit_tests(cli occnav_episode)
 occnav_unit_tests(report occnav_report)
+occnav_unit_tests(import occnav_import occnav_episode)
 
 # CLI tests drive the built binary.
 if(TARGET test_cli)

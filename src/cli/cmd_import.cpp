@@ -62,7 +62,7 @@ Command make_import_command() {
             cr->add_option("file", a->file, "CommonRoad XML file")->required();
             cr->add_option("--planning-problem", a->options.planning_problem, "planningProblem id (default: the first)");
             cr->add_option("--scale", a->options.scale, "Multiply every length by S (default 1)")->check(CLI::PositiveNumber);
-            cr->add_option("--wall-thickness", a->options.wall_thickness, "Thickness of lanelet-bound walls, m before scaling (default 0.2)")
+            cr->add_option("--wall-thickness", a->options.wall_thickness, "Thickness of lanelet-bound walls, m before scaling (default 1)")
                 ->check(CLI::PositiveNumber);
             cr->add_option("--sensor-range", a->options.sensor_range, "Sensor range, m before scaling (default 50)")
                 ->check(CLI::PositiveNumber);

@@ -553,20 +553,35 @@ void Importer::build_route_and_walls() {
       off_route.push_back(l.id);
       continue;
     }
-    const auto add_wall = [&](const std::vector<Vec2>& bound, const char* side) {
+    // A wall lies outside its lanelet: its axis is the bound moved outward by half the thickness
+    // (`outward` +1: to the left of the driving direction, -1: to the right).
+    const auto add_wall = [&](const std::vector<Vec2>& bound, const char* side, double outward) {
       ObstacleSpec o;
       o.name = "lanelet-" + l.id + "-" + side;
       o.where = f_.at(l.node);
       o.shape.kind = ShapeSpec::Kind::kWall;
       o.shape.thickness = thickness;
-      o.shape.points = simplified(bound, 0.02 * opt_.scale);
+      const std::vector<Vec2> axis = simplified(bound, 0.02 * opt_.scale);
+      for (std::size_t k = 0; k < axis.size(); ++k) {
+        const Vec2 a = axis[k > 0 ? k - 1 : k], b = axis[k + 1 < axis.size() ? k + 1 : k];
+        const double len = norm(b - a);
+        const Vec2 n = len > 0.0 ? perp((b - a) / len) : Vec2{};
+        o.shape.points.push_back(axis[k] + n * (outward * 0.5 * thickness));
+      }
       Vec2 offset;
       shape_local_bounds(o.shape, o.box.size, offset, o.box.size);
+      std::vector<ShapePiece> pieces;
+      shape_pieces(o, obstacle_origin(o), pieces);
+      const OrientedBox footprint{r.start.p, {r.length, r.width}, r.start.theta};
+      if (pieces_overlap_box(pieces, footprint) || pieces_contain(pieces, r.goal)) {
+        out_.unmapped.push_back(o.name + ": a wall on the start footprint or the goal, left out");
+        return;
+      }
       s().obstacles.push_back(std::move(o));
       ++out_.walls;
     };
-    if (l.adj_left.empty()) add_wall(l.left, "left");
-    if (l.adj_right.empty()) add_wall(l.right, "right");
+    if (l.adj_left.empty()) add_wall(l.left, "left", 1.0);
+    if (l.adj_right.empty()) add_wall(l.right, "right", -1.0);
   }
   if (!off_route.empty())
     out_.unmapped.push_back("lanelet " + join(off_route) + ": off the route (not beside it), bounds not mapped to walls");

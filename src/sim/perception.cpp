@@ -1,6 +1,7 @@
 // Perception under Assumption 1: an obstacle whose centre is not visible is occluded.
 #include "occnav/sim/perception.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace occnav {
@@ -54,9 +55,28 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
     const OrientedBox box = world_.obstacle_box(i);
     out.push_back({i, box, box.bounding_circle(), world_.obstacle_velocity(i)});
     if (!world_.obstacle_is_box(i)) {
-      // Any other shape: its pieces, for the planners' circle covers (observation.hpp).
+      // Any other shape: its pieces, for the planners' circle covers (observation.hpp), as far
+      // as the sensor reaches: a piece longer than kMaxPartLength (a long wall segment) is cut
+      // into equal parts along its length, and parts farther than the range are left out.
+      constexpr double kMaxPartLength = 2.0;  // m
       world_.obstacle_pieces(i, pieces_);
-      for (const ShapePiece& p : pieces_) out.back().parts.push_back({p.box, p.bound_r});
+      for (const ShapePiece& p : pieces_) {
+        const double len = std::max(p.box.size.x, p.box.size.y);
+        if (p.is_circle || len <= kMaxPartLength) {
+          if (p.box.distance_to(pose.p) <= sensor_.range) out.back().parts.push_back({p.box, p.bound_r});
+          continue;
+        }
+        const int cuts = static_cast<int>(std::ceil(len / kMaxPartLength));
+        const bool along_x = p.box.size.x >= p.box.size.y;
+        const Vec2 axis = unit(along_x ? p.box.yaw : p.box.yaw + 0.5 * kPi);
+        const double piece = len / cuts;
+        for (int k = 0; k < cuts; ++k) {
+          OrientedBox b = p.box;
+          b.c = p.box.c + axis * (-0.5 * len + (k + 0.5) * piece);
+          (along_x ? b.size.x : b.size.y) = piece;
+          if (b.distance_to(pose.p) <= sensor_.range) out.back().parts.push_back({b, b.bounding_radius()});
+        }
+      }
     }
   }
 }

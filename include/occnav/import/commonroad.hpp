@@ -30,7 +30,7 @@ namespace occnav {
 struct CommonRoadOptions {
   std::string planning_problem;   // id; "" = the first one
   double scale = 1.0;             // lengths multiplied by this
-  double wall_thickness = 0.2;    // of lanelet-bound walls, m (before scaling)
+  double wall_thickness = 1.0;    // of lanelet-bound walls, centred on the bound, m (before scaling)
   double sensor_range = 50.0;     // m (before scaling)
   // For a file without a planning problem: start pose and goal point (before scaling).
   std::optional<Pose> start;
