@@ -17,6 +17,11 @@
 //                 motion: {trigger_distance, velocity, travel}}
 //   sim: physics_rate, control_rate, time_limit, stop_on_collision
 //   planners: {<planner name or "*">: {<key>: number | [numbers] | true/false | string}}
+// Format 2 (`format: 2`; README.md "Scenario format 2"; src/scenario/format2_reader.cpp) adds
+//   obstacles: - {..., shape: {kind: box|circle|polygon|wall, ...}, motion: {kind: lateral|velocity|
+//                 trajectory, ...}, trigger: {kind: distance|point|time|visible|region, ...} | name}
+//   triggers: {<name>: <trigger>},  expect: {collision, success},  sensor.visibility,
+//   robot.goal: {x, y} | {box: {...}} | {polygon: [...]} with heading_deg, heading_tolerance_deg
 // Limits: sizes and lengths <= 1e4 m, coordinates within ±1e5 m, <= 10000 obstacles,
 // physics_rate <= 10000 Hz and an integer multiple of control_rate, time_limit <= 3600 s; files
 // <= 16 MiB, nesting <= 64 levels (see yaml_reader.hpp and src/scenario/scenario_checks.hpp).
