@@ -348,13 +348,15 @@ void Importer::read_planning_problem(const pugi::xml_node& root) {
   if (const pugi::xml_node o = init.child("orientation")) r.start.theta = wrap_angle(f_.exact_or_middle(o));
   double v0 = 0.0;
   if (const pugi::xml_node v = init.child("velocity")) v0 = f_.exact_or_middle(v) * k;
-  r.v_ref = v0 > 0.0 ? v0 : r.v_ref;
+  // The initial speed is the reference speed, unless the car starts (nearly) at rest: then
+  // occnav's default (1.8 m/s, not scaled).
+  r.v_ref = v0 >= 1.0 * k ? v0 : r.v_ref;
   r.max_speed = std::max(1.25 * r.v_ref, r.v_ref + 1.0);
   r.max_accel = 3.0 * k;
   r.max_decel = 8.0 * k;
   if (v0 > 0.0)
     out_.unmapped.push_back("planningProblem initialState velocity " + format_number(v0) +
-                            " m/s: occnav starts at rest (it is the reference speed v_ref instead)");
+                            " m/s: occnav starts at rest" + (v0 >= 1.0 * k ? " (it is the reference speed v_ref instead)" : ""));
   for (const char* extra : {"yawRate", "slipAngle", "acceleration"})
     if (init.child(extra) && f_.exact_or_middle(init.child(extra)) != 0.0)
       out_.unmapped.push_back(std::string("planningProblem initialState ") + extra + ": not modelled");
