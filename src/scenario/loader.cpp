@@ -359,9 +359,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   y << "  v_ref: " << num(r.v_ref) << "\n";
   y << "  start: {x: " << num(r.start.p.x) << ", y: " << num(r.start.p.y) << ", theta_deg: "
     << degrees(r.start.theta) << "}\n";
-  y << "  goal_tolerance: " << num(r.goal_tolerance) << "\n";
   if (s.format == 2) write_goal_v2(y, r);
   else y << "  goal: {x: " << num(r.goal.x) << ", y: " << num(r.goal.y) << "}\n";
+  y << "  goal_tolerance: " << num(r.goal_tolerance) << "\n";
   y << "sensor:\n";
   y << "  range: " << num(s.sensor.range) << "\n";
   y << "  fov_deg: " << degrees(s.sensor.fov) << "\n";
