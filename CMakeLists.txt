@@ -58,6 +58,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(PNG)
 find_package(PkgConfig)
 
@@ -107,6 +108,7 @@ occnav_layer(occnav_planning DIRS planning DEPS occnav_base Eigen3::Eigen TBB::t
 occnav_layer(occnav_planners DIRS planners DEPS occnav_planning occnav_solver)
 occnav_layer(occnav_episode DIRS episode DEPS occnav_sim occnav_planners nlohmann_json::nlohmann_json)
 occnav_layer(occnav_sweep DIRS sweep DEPS occnav_episode occnav_scenegen SQLite::SQLite3 TBB::tbb)
+occnav_layer(occnav_import DIRS import DEPS occnav_sim pugixml::pugixml)
 
 # ---- renderer: OSMesa when present, otherwise a stub that reports "unavailable" ----
 set(OCCNAV_HAVE_OSMESA OFF)
@@ -164,7 +166,7 @@ occnav_layer(occnav_report DIRS report DEPS occnav_sweep occnav_render)
 target_sources(occnav_report PRIVATE ${OCCNAV_REPORT_ASSETS})
 # occnav::core bundles every layer (the CLI and the Python module link it).
 add_library(occnav_core INTERFACE)
-target_link_libraries(occnav_core INTERFACE occnav_report)
+target_link_libraries(occnav_core INTERFACE occnav_report occnav_import)
 add_library(occnav::core ALIAS occnav_core)
 
 # ---- the executable ----
