@@ -236,6 +236,7 @@ void bind_episode(py::module_& m) {
         EpisodeOptions eo;
         eo.planner = planner;
         eo.overrides = overrides;
+        eo.params = resolve_params(planner, *scenario, overrides);  // resolved once, here
         eo.seed = seed;
         eo.record_steps = record_steps;
         eo.wall_clock_limit_s = wall_clock_limit;

@@ -26,7 +26,8 @@ int compare(const CompareOptions& o) {
   std::vector<std::string> names = o.planners;
   if (names.empty())
     for (const auto& info : planner_registry()) names.push_back(info.name);
-  for (const auto& n : names) resolve_params(n, scenario, {});
+  std::vector<ParamSet> params;
+  for (const auto& n : names) params.push_back(resolve_params(n, scenario, {}));
 
   const std::uint64_t seed = o.seed.value_or(scenario.seed);
   std::cout << "Scenario `" << scenario.name << "` (" << o.scenario << "), seed " << seed << "\n\n";
@@ -34,9 +35,11 @@ int compare(const CompareOptions& o) {
                "solve_ms_p50 | solve_ms_p99 | fallbacks |\n";
   std::cout << "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   std::vector<std::string> notes;
-  for (const auto& n : names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& n = names[i];
     EpisodeOptions eo;
     eo.planner = n;
+    eo.params = params[i];
     eo.seed = o.seed;
     const EpisodeResult r = run_episode(scenario, eo);
     const EpisodeMetrics& m = r.metrics;

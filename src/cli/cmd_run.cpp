@@ -41,7 +41,7 @@ int run(const RunOptions& o) {
   eo.record_steps = true;
   eo.wall_clock_limit_s = o.wall_clock_limit;
   const Scenario scenario = load_scenario_file(o.scenario);
-  resolve_params(eo.planner, scenario, eo.overrides);
+  eo.params = resolve_params(eo.planner, scenario, eo.overrides);  // the set that runs and is stored
   std::string name = scenario.name;
   if (name.empty()) name = std::filesystem::path(o.scenario).stem().string();
   // The default folder is built from the scenario's name: only safe characters reach the path

@@ -1,6 +1,8 @@
-// `occnav sweep SUITE [--jobs N] [--shard I/N] [--out DIR]`: runs a suite's cases in parallel into
-// an SQLite results database (DIR/<suite>.db, or DIR/<suite>.shard-I-of-N.db for a shard),
-// resuming where an earlier run stopped. A progress bar on a terminal, periodic lines otherwise.
+// `occnav sweep SUITE [--jobs N] [--shard I/N] [--out DIR] [--notable N]`: runs a suite's cases in
+// parallel into an SQLite results database (DIR/<suite>.db, or DIR/<suite>.shard-I-of-N.db for a
+// shard), resuming where an earlier run stopped, then keeps the notable episodes with their steps
+// in DIR/episodes/<case id>/ (notable.hpp; `occnav report DIR` links their replays). A progress
+// bar on a terminal, periodic lines otherwise.
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +15,7 @@
 
 #include "commands.hpp"
 #include "signals.hpp"
+#include "occnav/report/notable.hpp"
 #include "occnav/sweep/sweep.hpp"
 
 namespace occnav::cli {
@@ -68,7 +71,12 @@ struct SweepArgs {
   std::string out;
   bool retry_failed = false;
   bool quiet = false;
+  std::size_t notable = 1;  // per group and kind; 0: none
 };
+
+// At most this many notable episodes are re-run and kept by one sweep (each is a steps.json of
+// about 1.5 MB for a 20 s episode), however many planners and grid points it has.
+constexpr std::size_t kMaxSweepNotable = 24;
 
 int sweep(const SweepArgs& a) {
   const Suite suite = load_suite_file(a.suite);
@@ -111,6 +119,16 @@ int sweep(const SweepArgs& a) {
     std::fprintf(stderr, "occnav: sweep interrupted; run the same command again to resume\n");
     return 130;
   }
+  if (a.notable > 0) {
+    // This database's episodes (this shard's, all of them when resumed), re-run with steps.
+    const std::vector<EpisodeRow> rows = ResultsDb::open_existing(db).episodes();
+    std::vector<NotableEpisode> picked = pick_notable(rows, cases, a.notable);
+    if (picked.size() > kMaxSweepNotable) picked.resize(kMaxSweepNotable);
+    const auto kept = record_notable(picked, cases, rows, dir + "/episodes");
+    if (!a.quiet && !kept.empty())
+      std::fprintf(stderr, "sweep %s: %zu notable episodes kept with their steps in %s/episodes (occnav report %s)\n",
+                   suite.name.c_str(), kept.size(), dir.c_str(), dir.c_str());
+  }
   return 0;
 }
 
@@ -126,6 +144,11 @@ Command make_sweep_command() {
             sub->add_option("--out", a->out, "Output folder (default sweeps/<suite name>)");
             sub->add_flag("--retry-failed", a->retry_failed, "Run again the cases stored as failed");
             sub->add_flag("--quiet,-q", a->quiet, "No progress output");
+            sub->add_option("--notable", a->notable,
+                            "Keep up to N notable episodes of each kind per planner (collision, stall, failure, "
+                            "fallbacks; plus the worst peak lateral acceleration) with their steps in DIR/episodes "
+                            "(0: none; at most 24 in all)")
+                ->check(CLI::Range(0, 100));
             return [a] { return sweep(*a); };
           }};
 }

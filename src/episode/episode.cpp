@@ -347,7 +347,8 @@ Vec2 limit_command(const RobotSpec& robot, double v, double omega) {
 
 EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& options) {
   // Set-up: bad configuration throws InputError here, before anything runs.
-  std::unique_ptr<Planner> planner = make_planner(options.planner, scenario, options.overrides);
+  std::unique_ptr<Planner> planner =
+      options.params ? make_planner(options.planner, *options.params) : make_planner(options.planner, scenario, options.overrides);
   ParamSet params = planner->params();
   if (options.configure_planner) options.configure_planner(*planner);
   const std::uint64_t seed = options.seed.value_or(scenario.seed);

@@ -71,29 +71,54 @@ const PlannerInfo& find_planner(const std::string& name) {
   throw InputError("unknown planner '" + name + "' (registered: " + known + ")");
 }
 
-ParamSet resolve_params(const std::string& name, const Scenario& scenario,
-                        const std::vector<std::pair<std::string, std::string>>& cli_overrides) {
-  const PlannerInfo& info = find_planner(name);
-  ParamSet params(info.declare());
-  // Scenario overrides: "*" first (keys this planner lacks are skipped), then the planner's own.
-  if (auto it = scenario.planner_params.find("*"); it != scenario.planner_params.end())
-    for (const auto& o : it->second)
-      if (params.has(o.key)) params.set(o.key, o.value, o.where);
-  if (auto it = scenario.planner_params.find(name); it != scenario.planner_params.end())
-    for (const auto& o : it->second) params.set(o.key, o.value, o.where);
-  for (const auto& [key, text] : cli_overrides) {
+std::vector<ParamLayer> scenario_param_layers(const Scenario& scenario, const std::string& name) {
+  std::vector<ParamLayer> layers;
+  for (const std::string& who : {std::string("*"), name}) {
+    const auto it = scenario.planner_params.find(who);
+    if (it == scenario.planner_params.end()) continue;
+    ParamLayer layer;
+    layer.skip_unknown = who == "*";
+    for (const auto& o : it->second) layer.entries.push_back({o.key, o.value, "", o.where});
+    layers.push_back(std::move(layer));
+  }
+  return layers;
+}
+
+ParamLayer set_option_layer(const std::vector<std::pair<std::string, std::string>>& overrides) {
+  ParamLayer layer;
+  for (const auto& [key, text] : overrides) {
     SourceLocation where;
     where.file = "--set";
     where.key_path = "planner." + key;
-    params.set_from_text(key, text, where);
+    layer.entries.push_back({key, std::nullopt, text, where});
   }
-  params.check_relations();
-  return params;
+  return layer;
+}
+
+ParamSet resolve_params(const std::string& name, const std::vector<ParamLayer>& layers) {
+  return resolve_param_layers(find_planner(name).declare(), layers);
+}
+
+ParamSet resolve_params(const std::string& name, const Scenario& scenario,
+                        const std::vector<std::pair<std::string, std::string>>& cli_overrides) {
+  std::vector<ParamLayer> layers = scenario_param_layers(scenario, name);
+  layers.push_back(set_option_layer(cli_overrides));
+  return resolve_params(name, layers);
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, ParamSet resolved) {
+  const PlannerInfo& info = find_planner(name);
+  // A set resolved for another planner would run with that planner's keys: refuse it.
+  const std::vector<ParamDecl> decls = info.declare();
+  bool same = decls.size() == resolved.declarations().size();
+  for (std::size_t i = 0; same && i < decls.size(); ++i) same = decls[i].key == resolved.declarations()[i].key;
+  if (!same) throw InternalError("make_planner: parameters resolved for another planner than '" + name + "'");
+  return info.make(std::move(resolved));
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const Scenario& scenario,
                                       const std::vector<std::pair<std::string, std::string>>& cli_overrides) {
-  return find_planner(name).make(resolve_params(name, scenario, cli_overrides));
+  return make_planner(name, resolve_params(name, scenario, cli_overrides));
 }
 
 }  // namespace occnav

@@ -154,14 +154,22 @@ void ParamSet::set_from_text(const std::string& key, const std::string& text_in,
   }
 }
 
-void ParamSet::check_relations() const {
+void ParamSet::check_relations() const { check_relations({}); }
+
+void ParamSet::check_relations(const std::map<std::string, SourceLocation>& set_at) const {
   if (!has("horizon_steps")) return;
   const double horizon = number("horizon_steps");
   for (const char* k : {"consensus_steps", "trunk_steps", "warm_start_shift"})
-    if (has(k) && number(k) > horizon)
-      throw InputError("planner parameter '" + std::string(k) + "' = " + std::to_string(integer(k)) +
-                       " is above the horizon (horizon_steps = " + std::to_string(integer("horizon_steps")) +
-                       "); it must be at most that");
+    if (has(k) && number(k) > horizon) {
+      const std::string message = "planner parameter '" + std::string(k) + "' = " + std::to_string(integer(k)) +
+                                  " is above the horizon (horizon_steps = " + std::to_string(integer("horizon_steps")) +
+                                  "); it must be at most that";
+      // Named at the place that set the step count, else at the one that shortened the horizon.
+      auto at = set_at.find(k);
+      if (at == set_at.end()) at = set_at.find("horizon_steps");
+      if (at != set_at.end()) throw InputError(at->second, message);
+      throw InputError(message);
+    }
 }
 
 double ParamSet::number(const std::string& key) const { return std::get<double>(values_.at(decl(key).key)); }
@@ -178,6 +186,21 @@ std::vector<std::pair<std::string, ParamValue>> ParamSet::values() const {
   std::vector<std::pair<std::string, ParamValue>> out;
   for (const auto& d : decls_) out.emplace_back(d.key, values_.at(d.key));
   return out;
+}
+
+ParamSet resolve_param_layers(std::vector<ParamDecl> decls, const std::vector<ParamLayer>& layers) {
+  ParamSet params(std::move(decls));
+  std::map<std::string, SourceLocation> set_at;  // the place that set each key last
+  for (const ParamLayer& layer : layers)
+    for (const ParamLayer::Entry& e : layer.entries) {
+      if (layer.skip_unknown && !params.has(e.key)) continue;
+      if (e.value) params.set(e.key, *e.value, e.where);
+      else params.set_from_text(e.key, e.text, e.where);
+      set_at[e.key] = e.where;
+      if (set_at[e.key].key_path.empty()) set_at[e.key].key_path = e.key;
+    }
+  params.check_relations(set_at);
+  return params;
 }
 
 }  // namespace occnav

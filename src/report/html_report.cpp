@@ -80,6 +80,15 @@ std::string page_head(const std::string& title) {
 }
 std::string page_tail() { return std::string("<script>") + report_assets::kReplayJs + "</script>\n</body></html>\n"; }
 
+// Head and tail of a page whose viewer lives in files under `prefix` (replay_page_linked).
+std::string linked_page_head(const std::string& title, const std::string& prefix) {
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
+         "style-src 'self'; script-src 'self'; media-src 'self'\">"
+         "<title>" + html_escape(title) + "</title><link rel=\"stylesheet\" href=\"" + html_escape(prefix) +
+         "report.css\"></head>\n<body>\n<div id=\"js-errors\"></div>\n";
+}
+
 // A cell of our table: the mean with its 95% interval (or the plain value for one episode).
 std::string metric_cell(const Interval& iv, const std::string& metric, std::size_t episodes) {
   std::string s = "<td class=\"num\" data-metric=\"" + metric + "\" data-value=\"" + fmt("%.17g", iv.estimate) + "\"";
@@ -192,7 +201,9 @@ std::string strip_plot(const ReportSection& sec, const std::string& metric, cons
   return s.str();
 }
 
-std::string replay_block(const ReplayEpisode& e, bool first) {
+// The replay's element; its data inline (a JSON script element) or, with `linked`, from
+// replay-data.js beside the page.
+std::string replay_block(const ReplayEpisode& e, bool first, bool linked = false) {
   std::string h = "<div class=\"replay" + std::string(first ? " shot-keep" : "") + "\">\n";
   h += "<canvas class=\"scene\" width=\"960\" height=\"540\"></canvas>\n";
   h += "<div class=\"controls\"><button class=\"back\" title=\"previous step\">&#x25C0;&#x25C0;</button>"
@@ -213,7 +224,8 @@ std::string replay_block(const ReplayEpisode& e, bool first) {
        "<span><i style=\"background:rgb(25,25,25);height:2px\"></i>driven path</span></div>\n";
   h += "<canvas class=\"plot\" width=\"960\" height=\"200\"></canvas>\n";
   h += "<pre class=\"replay-state\"></pre>\n";
-  h += "<script type=\"application/json\" class=\"occnav-replay-data\">" + script_json(replay_data(e)) + "</script>\n";
+  if (linked) h += "<script src=\"replay-data.js\"></script>\n";
+  else h += "<script type=\"application/json\" class=\"occnav-replay-data\">" + script_json(replay_data(e)) + "</script>\n";
   return h + "</div>\n";
 }
 
@@ -278,6 +290,26 @@ std::string replay_page(const ReplayEpisode& e) {
   h += replay_block(e, true);
   h += metrics_table(e.result);
   return h + page_tail();
+}
+
+std::string replay_page_linked(const ReplayEpisode& e, const std::string& prefix) {
+  std::string h = linked_page_head("occnav replay: " + e.title, prefix);
+  h += "<h1>" + html_escape(e.title) + "</h1>\n<p class=\"meta\">status " + html_escape(e.result.is_object() ? e.result.value("status", std::string("?")) : "?") +
+       "; play, pause, step or drag the slider; click the plot to jump. URL options: <code>#t=10</code>, "
+       "<code>#play</code>, <code>#view=X,Y,WIDTH</code>.</p>\n";
+  h += replay_block(e, true, true);
+  h += metrics_table(e.result);
+  return h + "<script src=\"" + html_escape(prefix) + "replay.js\"></script>\n</body></html>\n";
+}
+
+std::string replay_data_script(const ReplayEpisode& e) {
+  // The data element the viewer reads: the script element that loaded this file.
+  return "(function (s) { s.occnavReplayData = " + script_json(replay_data(e)) + "; })(document.currentScript);\n";
+}
+
+void write_viewer_files(const std::string& dir) {
+  write_file_atomic((fs::path(dir) / "replay.js").string(), report_assets::kReplayJs);
+  write_file_atomic((fs::path(dir) / "report.css").string(), report_assets::kReportCss);
 }
 
 std::string report_page(const ReportInput& in) {

@@ -79,6 +79,7 @@ std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& pi
     EpisodeOptions eo;
     eo.planner = sc.planner;
     eo.overrides = sc.overrides;
+    eo.params = sc.params;
     eo.seed = sc.seed;
     eo.wall_clock_limit_s = sc.wall_clock_limit_s;
     eo.record_steps = true;

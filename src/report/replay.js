@@ -1,5 +1,5 @@
 // occnav replay viewer: draws one recorded episode (the data in a <script type="application/json"
-// class="occnav-replay-data"> next to a .replay element) top-down as the snapshots do, with
+// class="occnav-replay-data"> inside a .replay element, or set by a replay-data.js loaded there) top-down as the snapshots do, with
 // play / pause / step / scrub, and a speed and lateral-velocity plot with a cursor.
 // URL hash options (for links and tests): t=SECONDS (start there, paused), play, view=X,Y,WIDTH
 // (fixed window in metres), shot (only the scene canvas, no legend), rate=N.
@@ -281,9 +281,13 @@
     var opts = hashOptions();
     var all = [];
     document.querySelectorAll('.replay').forEach(function (root) {
+      // The data inline (a JSON script element) or loaded beside the page (replay-data.js sets
+      // occnavReplayData on the script element that loaded it).
       var src = root.querySelector('script.occnav-replay-data');
-      if (!src) return;
-      all.push(new Replay(root, JSON.parse(src.textContent), all.length === 0 ? opts : {}));
+      var data = src ? JSON.parse(src.textContent) : null;
+      if (!data) root.querySelectorAll('script[src]').forEach(function (s) { if (s.occnavReplayData) data = s.occnavReplayData; });
+      if (!data) return;
+      all.push(new Replay(root, data, all.length === 0 ? opts : {}));
     });
     window.occnavReplays = all;
     window.addEventListener('hashchange', function () {

@@ -33,17 +33,6 @@ std::string pct(double v) {
   return buf;
 }
 
-// Row order: the paper's Table I order, then the other registered planners in registry order.
-int registry_rank(const std::string& planner) {
-  static const char* const kPaperOrder[] = {"control-tree", "mpc-best", "mpc-worst", "cmpc0", "cmpc"};
-  for (int i = 0; i < 5; ++i)
-    if (planner == kPaperOrder[i]) return i;
-  const auto& reg = planner_registry();
-  for (std::size_t i = 0; i < reg.size(); ++i)
-    if (reg[i].name == planner) return 5 + static_cast<int>(i);
-  return 5 + static_cast<int>(reg.size());
-}
-
 std::string paper_name_of(const std::string& planner) {
   for (const auto& info : planner_registry())
     if (info.name == planner) return info.paper_name.empty() ? planner : info.paper_name;
@@ -51,21 +40,28 @@ std::string paper_name_of(const std::string& planner) {
 }
 
 // Variant text "k=v,k2=v2" from the grid JSON.
-std::string variant_of(const EpisodeRow& r) {
-  if (r.grid_json.empty()) return "";
-  const auto j = nlohmann::ordered_json::parse(r.grid_json, nullptr, false);
+std::string variant_text(const std::string& grid_json) {
+  if (grid_json.empty()) return "";
+  const auto j = nlohmann::ordered_json::parse(grid_json, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return "";
   std::string s;
   for (const auto& [k, v] : j.items()) s += (s.empty() ? "" : ",") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
   return s;
 }
 
-double param_number(const EpisodeRow& r, const char* key, double fallback, bool& found) {
-  found = false;
+// The stored parameters a table reads (the set that ran), parsed once per episode row.
+struct StoredParams {
+  bool has_steps = false, has_dt = false;
+  double consensus_steps = 0.0, dt = 0.25;
+};
+StoredParams stored_params(const EpisodeRow& r) {
+  StoredParams p;
   const auto j = nlohmann::json::parse(r.params_json, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains(key) || !j.at(key).is_number()) return fallback;
-  found = true;
-  return j.at(key).get<double>();
+  if (j.is_discarded() || !j.is_object()) return p;
+  if (const auto it = j.find("consensus_steps"); it != j.end() && it->is_number())
+    p.has_steps = true, p.consensus_steps = it->get<double>();
+  if (const auto it = j.find("dt"); it != j.end() && it->is_number()) p.has_dt = true, p.dt = it->get<double>();
+  return p;
 }
 
 // Cell texts for the human formats.
@@ -117,13 +113,6 @@ std::string latex_escape(const std::string& s) {
   return r;
 }
 
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 nlohmann::ordered_json interval_json(const Interval& iv) {
   nlohmann::ordered_json j;
   j["n"] = iv.n;
@@ -133,6 +122,23 @@ nlohmann::ordered_json interval_json(const Interval& iv) {
 }
 
 }  // namespace
+
+int planner_table_rank(const std::string& planner) {
+  static const char* const kPaperOrder[] = {"control-tree", "mpc-best", "mpc-worst", "cmpc0", "cmpc"};
+  for (int i = 0; i < 5; ++i)
+    if (planner == kPaperOrder[i]) return i;
+  const auto& reg = planner_registry();
+  for (std::size_t i = 0; i < reg.size(); ++i)
+    if (reg[i].name == planner) return 5 + static_cast<int>(i);
+  return 5 + static_cast<int>(reg.size());
+}
+
+std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
 
 TableLayout parse_table_layout(const std::string& t) {
   if (t == "comparison") return TableLayout::kComparison;
@@ -160,7 +166,7 @@ const char* extension(TableFormat f) {
 }
 
 std::string group_key(const EpisodeRow& row) {
-  const std::string v = variant_of(row);
+  const std::string v = variant_text(row.grid_json);
   return v.empty() ? row.planner : row.planner + "[" + v + "]";
 }
 
@@ -188,17 +194,16 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
     TableRow proto;
     proto.planner = e.planner;
     proto.paper_name = paper_name_of(e.planner);
-    int rank = registry_rank(e.planner);
+    int rank = planner_table_rank(e.planner);
     if (layout == TableLayout::kComparison) {
-      proto.variant = variant_of(e);
+      proto.variant = variant_text(e.grid_json);
       key = std::to_string(1000 + rank) + "|" + e.planner + "|" + proto.variant;
       proto.algorithm = proto.paper_name + " (`" + e.planner + "`" + (proto.variant.empty() ? "" : ", " + proto.variant) + ")";
     } else {
-      bool found = false, found_dt = false;
-      const double steps = param_number(e, "consensus_steps", 0.0, found);
-      if (!found) continue;
+      const StoredParams p = stored_params(e);  // one parse of the row's stored set
+      if (!p.has_steps) continue;
       any_consensus = true;
-      const double dt = param_number(e, "dt", 0.25, found_dt);
+      const double steps = p.consensus_steps, dt = p.dt;
       proto.consensus_steps = static_cast<int>(std::lround(steps));
       proto.t_c = steps * dt;
       char buf[64];

@@ -1,5 +1,6 @@
 // `occnav report DIR`: finds what DIR holds (a reproduce folder, a sweep folder, one run) and
-// writes report.html, plus a replay.html for each kept notable episode.
+// writes report.html, plus for each kept notable episode a replay.html and its replay-data.js
+// (the viewer, replay.js and report.css, once in DIR).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,7 @@ std::string write_report(const std::string& dir_text) {
     for (const auto& e : fs::directory_iterator(episodes, ec))
       if (fs::exists(e.path() / "notable.json")) folders.push_back(e.path());
     std::sort(folders.begin(), folders.end());
+    if (!folders.empty()) write_viewer_files(dir.string());
     for (const fs::path& f : folders) {
       std::ifstream note_in(f / "notable.json");
       json note;
@@ -110,8 +112,10 @@ std::string write_report(const std::string& dir_text) {
       n.reasons = note.value("reasons", std::vector<std::string>{});
       n.metrics_match = note.value("metrics_match", false);
       n.dir = "episodes/" + f.filename().string();
+      // The viewer once in DIR (replay.js, report.css), each episode's data beside its page.
       const ReplayEpisode e = load_replay_episode(f.string());
-      write_file_atomic((f / "replay.html").string(), replay_page(e));
+      write_file_atomic((f / "replay-data.js").string(), replay_data_script(e));
+      write_file_atomic((f / "replay.html").string(), replay_page_linked(e, "../../"));
       in.notable.push_back(std::move(n));
     }
   }

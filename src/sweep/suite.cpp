@@ -153,7 +153,10 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
         val.fail("grid key '" + key + "' must name a planner parameter as planner.KEY");
       axis.key = key.substr(8);
       if (!val.is_sequence()) val.fail("grid values must be a list, got " + val.kind_name() + " " + val.text());
-      for (const auto& x : val.elements(1, kMaxGridValues)) axis.values.push_back(value_text(x));
+      for (const auto& x : val.elements(1, kMaxGridValues)) {
+        axis.values.push_back(value_text(x));
+        axis.value_where.push_back(x.where());
+      }
       std::set<std::string> unique(axis.values.begin(), axis.values.end());
       if (unique.size() != axis.values.size()) val.fail("grid values repeat");
       suite.grid.push_back(axis);
@@ -182,7 +185,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
         for (const auto& info : planner_registry())
           if (info.name == planner) declared.emplace_back(info.declare());
       }
-      std::vector<std::pair<std::string, std::string>> kv;
+      std::vector<SuiteParam> kv;
       for (const auto& [key, val] : params.entries()) {
         const std::string& name = key;  // a structured binding cannot be captured before C++20 in clang 14
         const bool known = declared.empty() || std::any_of(declared.begin(), declared.end(),
@@ -193,7 +196,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
                    " (see `occnav planners`)");
         for (const auto& axis : suite.grid)
           if (axis.key == key) val.fail("parameter '" + key + "' is both fixed here and a grid key");
-        kv.emplace_back(key, value_text(val));
+        kv.push_back({key, value_text(val), val.where()});
       }
       suite.planner_params.emplace_back(planner, kv);
     }
@@ -270,33 +273,50 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
     }
   }
 
-  // Grid points, first key slowest.
-  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
+  // Grid points, first key slowest; each value with its place in the suite file.
+  struct GridValue {
+    std::string key, text;
+    const SourceLocation* where;
+  };
+  std::vector<std::vector<GridValue>> points{{}};
   for (const auto& axis : suite.grid) {
-    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    std::vector<std::vector<GridValue>> next;
     for (const auto& p : points)
-      for (const auto& v : axis.values) {
+      for (std::size_t v = 0; v < axis.values.size(); ++v) {
         auto q = p;
-        q.emplace_back(axis.key, v);
+        q.push_back({axis.key, axis.values[v], v < axis.value_where.size() ? &axis.value_where[v] : &axis.where});
         next.push_back(std::move(q));
       }
     points = std::move(next);
   }
-
+  // The suite's fixed overrides as parameter layers: "*" (keys the planner lacks skipped), then
+  // the planner's own entry.
+  auto suite_layers = [&](const std::string& planner) {
+    std::vector<ParamLayer> layers;
+    for (const std::string& who : {std::string("*"), planner})
+      for (const auto& [name, kv] : suite.planner_params) {
+        if (name != who) continue;
+        ParamLayer layer;
+        layer.skip_unknown = who == "*";
+        for (const SuiteParam& p : kv) layer.entries.push_back({p.key, std::nullopt, p.text, p.where});
+        layers.push_back(std::move(layer));
+      }
+    return layers;
+  };
   std::vector<SweepCase> cases;
   cases.reserve(static_cast<std::size_t>(total));
   std::set<std::string> ids;
   for (const auto& scene : scenes)
     for (const auto& planner : suite.planners) {
-      // Fixed overrides: "*" for the keys this planner has, then its own.
+      // Layers: the scenario's overrides, then the suite's fixed ones (the grid point follows).
+      std::vector<ParamLayer> fixed_layers = scenario_param_layers(*scene.scenario, planner);
       const ParamSet defaults(find_planner(planner).declare());
-      std::vector<std::pair<std::string, std::string>> fixed;
-      for (const auto& [who, kv] : suite.planner_params)
-        if (who == "*")
-          for (const auto& [k, v] : kv)
-            if (defaults.has(k)) fixed.emplace_back(k, v);
-      for (const auto& [who, kv] : suite.planner_params)
-        if (who == planner) fixed.insert(fixed.end(), kv.begin(), kv.end());
+      std::vector<std::pair<std::string, std::string>> fixed;  // as text, recorded with the episode
+      for (ParamLayer& layer : suite_layers(planner)) {
+        for (const auto& e : layer.entries)
+          if (!layer.skip_unknown || defaults.has(e.key)) fixed.emplace_back(e.key, e.text);
+        fixed_layers.push_back(std::move(layer));
+      }
       for (const auto& point : points)
         for (std::uint64_t seed : suite.seeds) {
           SweepCase c;
@@ -307,11 +327,17 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
           c.family = scene.family;
           c.seed = seed;
           c.overrides = fixed;
-          c.overrides.insert(c.overrides.end(), point.begin(), point.end());
-          c.grid_point = point;
+          ParamLayer grid_layer;
+          for (const GridValue& g : point) {
+            c.overrides.emplace_back(g.key, g.text);
+            c.grid_point.emplace_back(g.key, g.text);
+            grid_layer.entries.push_back({g.key, std::nullopt, g.text, *g.where});
+          }
           c.wall_clock_limit_s = suite.wall_clock_limit_s;
+          std::vector<ParamLayer> layers = fixed_layers;
+          layers.push_back(std::move(grid_layer));
           try {
-            c.params = resolve_params(planner, *scene.scenario, c.overrides);
+            c.params = resolve_params(planner, layers);
           } catch (const InputError& e) {
             throw InputError(suite.file + ": planner '" + planner + "' on scenario '" + scene.scenario->name +
                              "': " + e.what());

@@ -206,6 +206,7 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
       EpisodeOptions eo;
       eo.planner = c.planner;
       eo.overrides = c.overrides;
+      eo.params = c.params;  // resolved once, at expansion; stored in the row as it ran
       eo.seed = c.seed;
       eo.wall_clock_limit_s = c.wall_clock_limit_s;
       eo.cancel = options.stop;  // a signal stops in-flight episodes at their next control step

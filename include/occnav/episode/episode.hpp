@@ -25,6 +25,11 @@ class Planner;
 struct EpisodeOptions {
   std::string planner = "tracker";
   std::vector<std::pair<std::string, std::string>> overrides;  // "--set planner.KEY=VALUE" pairs
+  // The planner's resolved parameters (resolve_params in planners/registry.hpp), as run and
+  // stored. Callers that resolved them (run, compare, sweeps, Python) pass them here and the
+  // episode uses them as they are; when empty, the episode resolves the scenario's overrides and
+  // `overrides` itself, once. `overrides` is then only recorded (result.json "overrides.cli").
+  std::optional<ParamSet> params;
   std::optional<std::uint64_t> seed;   // replaces the scenario's seed
   bool record_steps = false;           // keep every step's plan and obstacles (for rendering)
   // Deadlock stop: the episode ends (event "stalled", no success) once the robot has stood still,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "occnav/planning/params.hpp"
 #include "occnav/planning/planner.hpp"
 
 namespace occnav {
@@ -31,13 +32,22 @@ void register_external_planner(PlannerInfo info);
 bool is_external_planner(const std::string& name);
 // Looks a planner up by name; throws InputError listing the known names if absent.
 const PlannerInfo& find_planner(const std::string& name);
-// Builds a planner: defaults, then the scenario's overrides for this planner ("*" and its own
-// name; "*" ignores keys the planner lacks), then `cli_overrides` "KEY=VALUE" (InputError on any
-// unknown key or bad value).
-std::unique_ptr<Planner> make_planner(const std::string& name, const Scenario& scenario,
-                                      const std::vector<std::pair<std::string, std::string>>& cli_overrides = {});
-// Resolved parameters without building the planner (for case ids and result files).
+// The override layers a scenario's `planners:` section gives planner `name`, in order: its "*"
+// entry (keys the planner lacks are skipped), then the planner's own entry.
+std::vector<ParamLayer> scenario_param_layers(const Scenario& scenario, const std::string& name);
+// The `--set planner.KEY=VALUE` pairs (KEY without "planner.") as a layer; errors name "--set".
+ParamLayer set_option_layer(const std::vector<std::pair<std::string, std::string>>& overrides);
+// Planner `name`'s resolved parameters: its declared defaults, then `layers` in order
+// (resolve_param_layers). InputError on an unknown planner or any bad value.
+ParamSet resolve_params(const std::string& name, const std::vector<ParamLayer>& layers);
+// The usual layers for one episode: defaults, the scenario's overrides for this planner ("*" and
+// its own name), then `cli_overrides` "KEY=VALUE" (InputError on any unknown key or bad value).
 ParamSet resolve_params(const std::string& name, const Scenario& scenario,
                         const std::vector<std::pair<std::string, std::string>>& cli_overrides = {});
+// Builds planner `name` from an already resolved set (resolve_params); nothing is resolved again.
+std::unique_ptr<Planner> make_planner(const std::string& name, ParamSet resolved);
+// resolve_params(name, scenario, cli_overrides), then make_planner.
+std::unique_ptr<Planner> make_planner(const std::string& name, const Scenario& scenario,
+                                      const std::vector<std::pair<std::string, std::string>>& cli_overrides = {});
 
 }  // namespace occnav

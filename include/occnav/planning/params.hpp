@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ class ParamSet {
   // horizon (consensus_steps, trunk_steps, warm_start_shift ≤ horizon_steps). InputError naming
   // the key, its value and the limit.
   void check_relations() const;
+  // The same, naming in the error the place (`set_at[key]`) that set the offending value.
+  void check_relations(const std::map<std::string, SourceLocation>& set_at) const;
 
   double number(const std::string& key) const;
   int integer(const std::string& key) const;
@@ -56,6 +59,28 @@ class ParamSet {
   std::vector<ParamDecl> decls_;
   std::map<std::string, ParamValue> values_;
 };
+
+// One ordered source of override values over a planner's defaults: a scenario's `planners:`
+// entry ("*" or the planner's own), a suite's planner_params entry, a suite grid point, the
+// `--set` options. Each entry names where it came from (file, line, key path), and any error
+// about it (unknown key, wrong type, out of range, above the horizon) names that place.
+struct ParamLayer {
+  struct Entry {
+    std::string key;
+    std::optional<ParamValue> value;  // a typed value (scenario files) ...
+    std::string text;                 // ... or, when `value` is empty, text parsed as by set_from_text
+    SourceLocation where;
+  };
+  bool skip_unknown = false;  // "*" layers: keys the planner does not declare are skipped
+  std::vector<Entry> entries;
+};
+
+// THE parameter resolution (every path: run, compare, sweeps, Python): the declared defaults,
+// then each layer in order (a later layer wins), then the relations between parameters
+// (check_relations). InputError (exit 2) naming the entry's place, key and value on any fault.
+// A value a planner could only clamp (a step count above the horizon) is rejected here, so the
+// set returned is exactly the set that runs and is stored (result.json, SQLite).
+ParamSet resolve_param_layers(std::vector<ParamDecl> decls, const std::vector<ParamLayer>& layers);
 
 // Text form of a value: numbers with up to 17 significant digits, lists as "[a, b]".
 std::string to_text(const ParamValue& v);

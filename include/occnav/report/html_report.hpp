@@ -38,8 +38,19 @@ ReplayEpisode load_replay_episode(const std::string& dir);
 // and the palette, numbers rounded to 1 mm / 1 mrad.
 nlohmann::json replay_data(const ReplayEpisode& episode);
 
-// A page with one replay (and the episode's metrics).
+// A page with one replay (and the episode's metrics), self-contained (viewer and data inline).
 std::string replay_page(const ReplayEpisode& episode);
+
+// The same page for a folder of many replays (a sweep's or reproduce's episodes/<id>/): the
+// viewer is not inlined but loaded from `viewer_prefix`replay.js and `viewer_prefix`report.css
+// (written once per output folder by write_viewer_files), and the episode's data from
+// replay-data.js beside the page (replay_data_script). Still no network: relative file paths,
+// which a browser loads from file:// without any flag.
+std::string replay_page_linked(const ReplayEpisode& episode, const std::string& viewer_prefix);
+// replay-data.js: the viewer's data as a script that hands it to the viewer.
+std::string replay_data_script(const ReplayEpisode& episode);
+// Writes DIR/replay.js and DIR/report.css, the viewer the linked pages load.
+void write_viewer_files(const std::string& dir);
 
 struct ReportInput {
   std::string title = "occnav report";

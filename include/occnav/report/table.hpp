@@ -54,6 +54,12 @@ Table build_table(const std::vector<EpisodeRow>& episodes, TableLayout layout, c
 // The table as text in `format` (Markdown renders on GitHub; LaTeX uses booktabs).
 std::string format_table(const Table& table, TableFormat format);
 
+// Row order of every table: the paper's Table I order, then the other registered planners in
+// registry order, then unknown names.
+int planner_table_rank(const std::string& planner);
+// A CSV cell: quoted (with doubled quotes) when it holds a comma, quote or newline.
+std::string csv_quote(const std::string& cell);
+
 // Group label used by tables and checks: "planner" or "planner[key=value,...]".
 std::string group_key(const EpisodeRow& row);
 

@@ -57,6 +57,14 @@ struct GridAxis {
   std::string key;                  // planner parameter key (without "planner.")
   std::vector<std::string> values;  // as text, in file order
   SourceLocation where;
+  std::vector<SourceLocation> value_where;  // each value's place (errors name it)
+};
+
+// One fixed parameter override of a suite's planner_params section.
+struct SuiteParam {
+  std::string key;
+  std::string text;     // the value as text (parsed like --set)
+  SourceLocation where;
 };
 
 struct Suite {
@@ -66,8 +74,8 @@ struct Suite {
   std::vector<ScenarioSource> scenarios;
   std::vector<std::uint64_t> seeds{1};
   std::vector<GridAxis> grid;
-  // Fixed overrides per planner name ("*": every planner that has the key), as KEY=VALUE text.
-  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> planner_params;
+  // Fixed overrides per planner name ("*": every planner that has the key), in file order.
+  std::vector<std::pair<std::string, std::vector<SuiteParam>>> planner_params;
   double wall_clock_limit_s = 0.0;  // per episode, 0 = none
 };
 
