@@ -364,7 +364,7 @@ std::string report_page(const ReportInput& in) {
   if (in.notable.empty()) {
     h += "<p>None kept (no collision, stall, failure or fallback; or the sweep kept no steps).</p>\n";
   } else {
-    h += "<p>Failed episodes, collisions, stalls and fallbacks (up to two of each per planner) and each planner's worst "
+    h += "<p>Failed episodes, collisions, stalls and fallbacks (the first of each kind per planner) and each planner's worst "
          "peak lateral acceleration, re-run with their steps recorded.</p>\n<table class=\"notable\"><tr><th>planner</th>"
          "<th>family</th><th>seed</th><th>why</th><th>replay</th><th>same metrics as the sweep</th></tr>\n";
     for (const NotableEpisode& n : in.notable) {

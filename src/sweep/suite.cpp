@@ -225,16 +225,15 @@ std::string suite_hash(const std::vector<SweepCase>& cases) {
 
 std::vector<SweepCase> expand_suite(const Suite& suite) { return expand_suite(suite, {}); }
 
-std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool(std::size_t, std::size_t)>& progress) {
-  // Count first, so an absurd product fails before anything is loaded or generated.
-  double n_scen = 0.0;
+SuiteCases::SuiteCases(const Suite& suite) : suite_(suite) {
+  // Count first (in floating point too, so an absurd product fails before anything is loaded).
+  double n_scen = 0.0, n_grid = 1.0;
   for (const auto& s : suite.scenarios) n_scen += s.kind == ScenarioSource::Kind::kFile ? 1.0 : double(s.count);
-  double n_grid = 1.0;
   for (const auto& a : suite.grid) n_grid *= double(a.values.size());
   const double total = n_scen * double(suite.planners.size()) * n_grid * double(suite.seeds.size());
-  if (total > double(kMaxSuiteCases))
+  if (total > double(kMaxLazySuiteCases))
     throw InputError(suite.file + ": suite '" + suite.name + "' expands to " + format_number(total) +
-                     " cases; the limit is " + std::to_string(kMaxSuiteCases));
+                     " cases; the limit is " + format_number(double(kMaxLazySuiteCases)));
   for (const auto& name : suite.planners) {
     try {
       find_planner(name);
@@ -242,14 +241,8 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
       throw InputError(suite.file + ": key 'planners': " + e.what());
     }
   }
-
-  // Scenarios, in source order.
-  struct Loaded {
-    std::shared_ptr<const Scenario> scenario;
-    std::string hash, family;
-  };
-  std::vector<Loaded> scenes;
   for (const auto& src : suite.scenarios) {
+    source_first_.push_back(scenes_);
     if (src.kind == ScenarioSource::Kind::kFile) {
       // A bad scenario file is reported at the suite line that names it, then in its own words.
       std::shared_ptr<Scenario> s;
@@ -258,100 +251,114 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
       } catch (const InputError& e) {
         throw InputError(src.where, std::string("scenario file: ") + e.what());
       }
-      scenes.push_back({s, scenario_content_hash(*s), s->name});
+      files_.push_back({s, scenario_content_hash(*s), s->name});
+      scenes_ += 1;
     } else {
-      for (std::uint64_t k = 0; k < src.count; ++k) {
-        Scenario s;
-        try {
-          s = src.generator.generate(src.first_seed + k);
-        } catch (const InputError& e) {
-          throw InputError(src.where, e.what());
-        }
-        auto p = std::make_shared<Scenario>(std::move(s));
-        scenes.push_back({p, scenario_content_hash(*p), src.generator.name()});
-      }
+      files_.push_back({});
+      scenes_ += src.count;
     }
   }
+  std::uint64_t grid = 1;
+  for (const auto& a : suite.grid) grid *= a.values.size();
+  total_ = scenes_ * suite.planners.size() * grid * suite.seeds.size();
+}
 
-  // Grid points, first key slowest; each value with its place in the suite file.
-  struct GridValue {
-    std::string key, text;
-    const SourceLocation* where;
-  };
-  std::vector<std::vector<GridValue>> points{{}};
-  for (const auto& axis : suite.grid) {
-    std::vector<std::vector<GridValue>> next;
-    for (const auto& p : points)
-      for (std::size_t v = 0; v < axis.values.size(); ++v) {
-        auto q = p;
-        q.push_back({axis.key, axis.values[v], v < axis.value_where.size() ? &axis.value_where[v] : &axis.where});
-        next.push_back(std::move(q));
-      }
-    points = std::move(next);
+SuiteCases::Scene SuiteCases::scene(std::uint64_t k) const {
+  const std::size_t src =
+      static_cast<std::size_t>(std::upper_bound(source_first_.begin(), source_first_.end(), k) - source_first_.begin()) - 1;
+  const ScenarioSource& s = suite_.scenarios[src];
+  if (s.kind == ScenarioSource::Kind::kFile) return files_[src];
+  if (k == cached_k_) return cached_;
+  Scenario g;
+  try {
+    g = s.generator.generate(s.first_seed + (k - source_first_[src]));
+  } catch (const InputError& e) {
+    throw InputError(s.where, e.what());
   }
-  // The suite's fixed overrides as parameter layers: "*" (keys the planner lacks skipped), then
-  // the planner's own entry.
-  auto suite_layers = [&](const std::string& planner) {
-    std::vector<ParamLayer> layers;
-    for (const std::string& who : {std::string("*"), planner})
-      for (const auto& [name, kv] : suite.planner_params) {
-        if (name != who) continue;
-        ParamLayer layer;
-        layer.skip_unknown = who == "*";
-        for (const SuiteParam& p : kv) layer.entries.push_back({p.key, std::nullopt, p.text, p.where});
-        layers.push_back(std::move(layer));
+  auto p = std::make_shared<Scenario>(std::move(g));
+  cached_ = {p, scenario_content_hash(*p), s.generator.name()};
+  cached_k_ = k;
+  return cached_;
+}
+
+SweepCase SuiteCases::at(std::uint64_t index) const {
+  if (index >= total_) throw InternalError("SuiteCases::at: case " + std::to_string(index) + " of " + std::to_string(total_));
+  // index = ((scene · planners + planner) · grid points + point) · seeds + seed, the first grid
+  // key the slowest digit of the point.
+  std::uint64_t rest = index;
+  const std::uint64_t seed_i = rest % suite_.seeds.size();
+  rest /= suite_.seeds.size();
+  std::vector<std::size_t> digit(suite_.grid.size());
+  for (std::size_t a = suite_.grid.size(); a-- > 0;) {
+    digit[a] = static_cast<std::size_t>(rest % suite_.grid[a].values.size());
+    rest /= suite_.grid[a].values.size();
+  }
+  const std::size_t planner_i = static_cast<std::size_t>(rest % suite_.planners.size());
+  const std::uint64_t scene_k = rest / suite_.planners.size();
+  const Scene sc = scene(scene_k);
+  const std::string& planner = suite_.planners[planner_i];
+
+  SweepCase c;
+  c.index = static_cast<std::size_t>(index);
+  c.planner = planner;
+  c.scenario = sc.scenario;
+  c.scenario_hash = sc.hash;
+  c.family = sc.family;
+  c.seed = suite_.seeds[seed_i];
+  c.wall_clock_limit_s = suite_.wall_clock_limit_s;
+  // Layers: the scenario's overrides, the suite's fixed ones ("*" for the keys this planner has,
+  // then its own), then the grid point.
+  std::vector<ParamLayer> layers = scenario_param_layers(*sc.scenario, planner);
+  const ParamSet defaults(find_planner(planner).declare());
+  for (const std::string& who : {std::string("*"), planner})
+    for (const auto& [name, kv] : suite_.planner_params) {
+      if (name != who) continue;
+      ParamLayer layer;
+      layer.skip_unknown = who == "*";
+      for (const SuiteParam& p : kv) {
+        layer.entries.push_back({p.key, std::nullopt, p.text, p.where});
+        if (!layer.skip_unknown || defaults.has(p.key)) c.overrides.emplace_back(p.key, p.text);  // recorded as text
       }
-    return layers;
-  };
-  std::vector<SweepCase> cases;
-  cases.reserve(static_cast<std::size_t>(total));
-  std::set<std::string> ids;
-  for (const auto& scene : scenes)
-    for (const auto& planner : suite.planners) {
-      // Layers: the scenario's overrides, then the suite's fixed ones (the grid point follows).
-      std::vector<ParamLayer> fixed_layers = scenario_param_layers(*scene.scenario, planner);
-      const ParamSet defaults(find_planner(planner).declare());
-      std::vector<std::pair<std::string, std::string>> fixed;  // as text, recorded with the episode
-      for (ParamLayer& layer : suite_layers(planner)) {
-        for (const auto& e : layer.entries)
-          if (!layer.skip_unknown || defaults.has(e.key)) fixed.emplace_back(e.key, e.text);
-        fixed_layers.push_back(std::move(layer));
-      }
-      for (const auto& point : points)
-        for (std::uint64_t seed : suite.seeds) {
-          SweepCase c;
-          c.index = cases.size();
-          c.planner = planner;
-          c.scenario = scene.scenario;
-          c.scenario_hash = scene.hash;
-          c.family = scene.family;
-          c.seed = seed;
-          c.overrides = fixed;
-          ParamLayer grid_layer;
-          for (const GridValue& g : point) {
-            c.overrides.emplace_back(g.key, g.text);
-            c.grid_point.emplace_back(g.key, g.text);
-            grid_layer.entries.push_back({g.key, std::nullopt, g.text, *g.where});
-          }
-          c.wall_clock_limit_s = suite.wall_clock_limit_s;
-          std::vector<ParamLayer> layers = fixed_layers;
-          layers.push_back(std::move(grid_layer));
-          try {
-            c.params = resolve_params(planner, layers);
-          } catch (const InputError& e) {
-            throw InputError(suite.file + ": planner '" + planner + "' on scenario '" + scene.scenario->name +
-                             "': " + e.what());
-          }
-          c.id = hash_hex(content_hash(case_canonical_text(c)));
-          if (progress && cases.size() % 1000 == 999 && !progress(cases.size() + 1, static_cast<std::size_t>(total)))
-            throw ExpansionStopped();
-          if (!ids.insert(c.id).second)
-            throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + planner +
-                             "', scenario '" + scene.scenario->name + "', seed " + std::to_string(seed) +
-                             "); remove the duplicate scenario or grid value");
-          cases.push_back(std::move(c));
-        }
+      layers.push_back(std::move(layer));
     }
+  ParamLayer grid_layer;
+  for (std::size_t a = 0; a < suite_.grid.size(); ++a) {
+    const GridAxis& axis = suite_.grid[a];
+    const std::string& text = axis.values[digit[a]];
+    c.overrides.emplace_back(axis.key, text);
+    c.grid_point.emplace_back(axis.key, text);
+    grid_layer.entries.push_back({axis.key, std::nullopt, text,
+                                  digit[a] < axis.value_where.size() ? axis.value_where[digit[a]] : axis.where});
+  }
+  layers.push_back(std::move(grid_layer));
+  try {
+    c.params = resolve_params(planner, layers);
+  } catch (const InputError& e) {
+    throw InputError(suite_.file + ": planner '" + planner + "' on scenario '" + sc.scenario->name + "': " + e.what());
+  }
+  c.id = hash_hex(content_hash(case_canonical_text(c)));
+  return c;
+}
+
+std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool(std::size_t, std::size_t)>& progress) {
+  // Every case held in memory: limited to kMaxSuiteCases (SuiteCases computes any one of more).
+  const SuiteCases lazy(suite);
+  if (lazy.size() > kMaxSuiteCases)
+    throw InputError(suite.file + ": suite '" + suite.name + "' expands to " + format_number(double(lazy.size())) +
+                     " cases; the limit is " + std::to_string(kMaxSuiteCases));
+  const std::size_t total = static_cast<std::size_t>(lazy.size());
+  std::vector<SweepCase> cases;
+  cases.reserve(total);
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < total; ++k) {
+    SweepCase c = lazy.at(k);
+    if (progress && cases.size() % 1000 == 999 && !progress(cases.size() + 1, total)) throw ExpansionStopped();
+    if (!ids.insert(c.id).second)
+      throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + c.planner +
+                       "', scenario '" + c.scenario->name + "', seed " + std::to_string(c.seed) +
+                       "); remove the duplicate scenario or grid value");
+    cases.push_back(std::move(c));
+  }
   return cases;
 }
 

@@ -26,8 +26,9 @@ struct ReproduceOptions {
   std::function<void(const std::string&)> log;            // progress messages; may be empty
   std::function<void(const SweepProgress&)> on_progress;  // per-episode progress; may be empty
   EpisodeFunction episode;         // empty: run_episode (tests substitute fakes)
-  // Notable episodes per suite kept with their steps (notable.hpp) into OUT/episodes/.
-  std::size_t notable_per_kind = 2;  // 0: none
+  // Notable episodes per suite kept with their steps (notable.hpp) into OUT/episodes/: up to
+  // this many of each kind per planner (each steps.json is ~1.5 MB: they are most of results/).
+  std::size_t notable_per_kind = 1;  // 0: none
 };
 
 struct ReproduceResult {

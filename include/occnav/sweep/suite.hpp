@@ -94,6 +94,35 @@ struct SweepCase {
   double wall_clock_limit_s = 0.0;
 };
 
+// A suite's cases computed from their index, without holding them: case k is the k-th of the
+// order expand_suite gives (scenario sources in file order, generated seeds ascending, then
+// planners, grid points with the first key slowest, then seeds), decoded from k as a mixed-radix
+// number. Memory does not grow with the number of cases (the scenario files are loaded once; a
+// generated scene is generated when a case needs it, the last one kept). Construction checks the
+// planner names; at(k) resolves case k's parameters (InputError naming the suite file's place).
+// The limit kMaxLazySuiteCases refuses absurd products (the count overflowing, or more cases
+// than could ever run).
+inline constexpr std::uint64_t kMaxLazySuiteCases = 1000000000000ULL;  // 10^12
+class SuiteCases {
+ public:
+  explicit SuiteCases(const Suite& suite);
+  std::uint64_t size() const { return total_; }
+  SweepCase at(std::uint64_t index) const;
+
+ private:
+  struct Scene {
+    std::shared_ptr<const Scenario> scenario;
+    std::string hash, family;
+  };
+  Scene scene(std::uint64_t k) const;
+  const Suite& suite_;
+  std::vector<Scene> files_;                  // loaded file scenarios, by source
+  std::vector<std::uint64_t> source_first_;   // first scene number of each source
+  std::uint64_t scenes_ = 0, total_ = 0;
+  mutable std::uint64_t cached_k_ = ~0ULL;    // the last generated scene
+  mutable Scene cached_;
+};
+
 // Loads a suite file; scenario file paths are resolved relative to the suite's folder.
 Suite load_suite_file(const std::string& path);
 Suite load_suite_text(const std::string& yaml_text, const std::string& file_name);

@@ -238,6 +238,16 @@ TEST_F(Browser, NotableEpisodesLinkToReplays) {
   ASSERT_FALSE(first.empty());
   const auto state = replay_state(dom(dir / first, "t=1", 1000));
   EXPECT_NEAR(state["t"].get<double>(), 1.0, 1e-9);
+  // The viewer is written once, beside the report, and each replay page loads it and its own
+  // data by relative paths instead of embedding them.
+  const std::string page = slurp(dir / first);
+  EXPECT_TRUE(fs::exists(dir / "replay.js"));
+  EXPECT_TRUE(fs::exists(dir / "report.css"));
+  EXPECT_TRUE(fs::exists((dir / first).parent_path() / "replay-data.js"));
+  EXPECT_NE(page.find("<script src=\"../../replay.js\">"), std::string::npos);
+  EXPECT_NE(page.find("<script src=\"replay-data.js\">"), std::string::npos);
+  EXPECT_EQ(page.find("occnav-replay-data"), std::string::npos) << "data embedded in the page";
+  EXPECT_LT(page.size(), slurp(dir / "replay.js").size()) << "viewer embedded in the page";
 }
 
 }  // namespace

@@ -72,6 +72,24 @@ TEST(Report, ReplayDataKeepsEveryStep) {
   const std::string page = replay_page(e);
   EXPECT_EQ(page.find("x</script><b>"), std::string::npos);
   EXPECT_NE(page.find("occnav-replay-data"), std::string::npos);
+  // The linked page (episodes of a sweep) holds neither the viewer nor the data: it loads the
+  // viewer from the prefix and the data from replay-data.js beside it, whose JSON is the same.
+  const std::string linked = replay_page_linked(e, "../../");
+  EXPECT_EQ(linked.find("x</script><b>"), std::string::npos);
+  EXPECT_EQ(linked.find("occnav-replay-data"), std::string::npos);
+  EXPECT_EQ(linked.find("function Replay"), std::string::npos);
+  EXPECT_NE(page.find("function Replay"), std::string::npos);
+  EXPECT_NE(linked.find("<script src=\"../../replay.js\"></script>"), std::string::npos);
+  EXPECT_NE(linked.find("<link rel=\"stylesheet\" href=\"../../report.css\">"), std::string::npos);
+  EXPECT_NE(linked.find("<script src=\"replay-data.js\"></script>"), std::string::npos);
+  const std::string script = replay_data_script(e);
+  const std::string head = "(function (s) { s.occnavReplayData = ", tail = "; })(document.currentScript);\n";
+  ASSERT_EQ(script.rfind(head, 0), 0u) << script.substr(0, 80);
+  ASSERT_GT(script.size(), head.size() + tail.size());
+  EXPECT_EQ(script.substr(script.size() - tail.size()), tail);
+  std::string data = script.substr(head.size(), script.size() - head.size() - tail.size());
+  for (std::size_t i = data.find("<\\/"); i != std::string::npos; i = data.find("<\\/", i)) data.erase(i + 1, 1);
+  EXPECT_EQ(nlohmann::json::parse(data), replay_data(e));
 }
 
 EpisodeRow row(const std::string& id, const std::string& planner, double collision, double success, double duration,
