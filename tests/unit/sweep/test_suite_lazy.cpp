@@ -42,7 +42,9 @@ TEST(SuiteLazy, EveryCaseEqualsTheEagerExpansion) {
           EXPECT_EQ(c.id, eager[lazy.size() - 1 - k].id) << k;
           EXPECT_EQ(d.overrides, eager[k].overrides);
           EXPECT_EQ(d.params.values(), eager[k].params.values());
-          if (d.planner == "tracker") EXPECT_DOUBLE_EQ(d.params.number("lookahead"), 2.5);
+          if (d.planner == "tracker") {
+            EXPECT_DOUBLE_EQ(d.params.number("lookahead"), 2.5);
+          }
           ++k;
         }
   std::set<std::string> scenes;
