@@ -84,7 +84,7 @@ std::string page_tail() { return std::string("<script>") + report_assets::kRepla
 std::string linked_page_head(const std::string& title, const std::string& prefix) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
-         "style-src 'self'; script-src 'self'; media-src 'self'\">"
+         "style-src 'self' 'unsafe-inline'; script-src 'self'; media-src 'self'\">"
          "<title>" + html_escape(title) + "</title><link rel=\"stylesheet\" href=\"" + html_escape(prefix) +
          "report.css\"></head>\n<body>\n<div id=\"js-errors\"></div>\n";
 }
