@@ -153,7 +153,10 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
         val.fail("grid key '" + key + "' must name a planner parameter as planner.KEY");
       axis.key = key.substr(8);
       if (!val.is_sequence()) val.fail("grid values must be a list, got " + val.kind_name() + " " + val.text());
-      for (const auto& x : val.elements(1, kMaxGridValues)) axis.values.push_back(value_text(x));
+      for (const auto& x : val.elements(1, kMaxGridValues)) {
+        axis.values.push_back(value_text(x));
+        axis.value_where.push_back(x.where());
+      }
       std::set<std::string> unique(axis.values.begin(), axis.values.end());
       if (unique.size() != axis.values.size()) val.fail("grid values repeat");
       suite.grid.push_back(axis);
@@ -182,7 +185,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
         for (const auto& info : planner_registry())
           if (info.name == planner) declared.emplace_back(info.declare());
       }
-      std::vector<std::pair<std::string, std::string>> kv;
+      std::vector<SuiteParam> kv;
       for (const auto& [key, val] : params.entries()) {
         const std::string& name = key;  // a structured binding cannot be captured before C++20 in clang 14
         const bool known = declared.empty() || std::any_of(declared.begin(), declared.end(),
@@ -193,7 +196,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
                    " (see `occnav planners`)");
         for (const auto& axis : suite.grid)
           if (axis.key == key) val.fail("parameter '" + key + "' is both fixed here and a grid key");
-        kv.emplace_back(key, value_text(val));
+        kv.push_back({key, value_text(val), val.where()});
       }
       suite.planner_params.emplace_back(planner, kv);
     }
@@ -222,16 +225,15 @@ std::string suite_hash(const std::vector<SweepCase>& cases) {
 
 std::vector<SweepCase> expand_suite(const Suite& suite) { return expand_suite(suite, {}); }
 
-std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool(std::size_t, std::size_t)>& progress) {
-  // Count first, so an absurd product fails before anything is loaded or generated.
-  double n_scen = 0.0;
+SuiteCases::SuiteCases(const Suite& suite) : suite_(suite) {
+  // Count first (in floating point too, so an absurd product fails before anything is loaded).
+  double n_scen = 0.0, n_grid = 1.0;
   for (const auto& s : suite.scenarios) n_scen += s.kind == ScenarioSource::Kind::kFile ? 1.0 : double(s.count);
-  double n_grid = 1.0;
   for (const auto& a : suite.grid) n_grid *= double(a.values.size());
   const double total = n_scen * double(suite.planners.size()) * n_grid * double(suite.seeds.size());
-  if (total > double(kMaxSuiteCases))
+  if (total > double(kMaxLazySuiteCases))
     throw InputError(suite.file + ": suite '" + suite.name + "' expands to " + format_number(total) +
-                     " cases; the limit is " + std::to_string(kMaxSuiteCases));
+                     " cases; the limit is " + format_number(double(kMaxLazySuiteCases)));
   for (const auto& name : suite.planners) {
     try {
       find_planner(name);
@@ -239,14 +241,8 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
       throw InputError(suite.file + ": key 'planners': " + e.what());
     }
   }
-
-  // Scenarios, in source order.
-  struct Loaded {
-    std::shared_ptr<const Scenario> scenario;
-    std::string hash, family;
-  };
-  std::vector<Loaded> scenes;
   for (const auto& src : suite.scenarios) {
+    source_first_.push_back(scenes_);
     if (src.kind == ScenarioSource::Kind::kFile) {
       // A bad scenario file is reported at the suite line that names it, then in its own words.
       std::shared_ptr<Scenario> s;
@@ -255,77 +251,114 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
       } catch (const InputError& e) {
         throw InputError(src.where, std::string("scenario file: ") + e.what());
       }
-      scenes.push_back({s, scenario_content_hash(*s), s->name});
+      files_.push_back({s, scenario_content_hash(*s), s->name});
+      scenes_ += 1;
     } else {
-      for (std::uint64_t k = 0; k < src.count; ++k) {
-        Scenario s;
-        try {
-          s = src.generator.generate(src.first_seed + k);
-        } catch (const InputError& e) {
-          throw InputError(src.where, e.what());
-        }
-        auto p = std::make_shared<Scenario>(std::move(s));
-        scenes.push_back({p, scenario_content_hash(*p), src.generator.name()});
-      }
+      files_.push_back({});
+      scenes_ += src.count;
     }
   }
+  std::uint64_t grid = 1;
+  for (const auto& a : suite.grid) grid *= a.values.size();
+  total_ = scenes_ * suite.planners.size() * grid * suite.seeds.size();
+}
 
-  // Grid points, first key slowest.
-  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
-  for (const auto& axis : suite.grid) {
-    std::vector<std::vector<std::pair<std::string, std::string>>> next;
-    for (const auto& p : points)
-      for (const auto& v : axis.values) {
-        auto q = p;
-        q.emplace_back(axis.key, v);
-        next.push_back(std::move(q));
-      }
-    points = std::move(next);
+SuiteCases::Scene SuiteCases::scene(std::uint64_t k) const {
+  const std::size_t src =
+      static_cast<std::size_t>(std::upper_bound(source_first_.begin(), source_first_.end(), k) - source_first_.begin()) - 1;
+  const ScenarioSource& s = suite_.scenarios[src];
+  if (s.kind == ScenarioSource::Kind::kFile) return files_[src];
+  if (k == cached_k_) return cached_;
+  Scenario g;
+  try {
+    g = s.generator.generate(s.first_seed + (k - source_first_[src]));
+  } catch (const InputError& e) {
+    throw InputError(s.where, e.what());
   }
+  auto p = std::make_shared<Scenario>(std::move(g));
+  cached_ = {p, scenario_content_hash(*p), s.generator.name()};
+  cached_k_ = k;
+  return cached_;
+}
 
+SweepCase SuiteCases::at(std::uint64_t index) const {
+  if (index >= total_) throw InternalError("SuiteCases::at: case " + std::to_string(index) + " of " + std::to_string(total_));
+  // index = ((scene · planners + planner) · grid points + point) · seeds + seed, the first grid
+  // key the slowest digit of the point.
+  std::uint64_t rest = index;
+  const std::uint64_t seed_i = rest % suite_.seeds.size();
+  rest /= suite_.seeds.size();
+  std::vector<std::size_t> digit(suite_.grid.size());
+  for (std::size_t a = suite_.grid.size(); a-- > 0;) {
+    digit[a] = static_cast<std::size_t>(rest % suite_.grid[a].values.size());
+    rest /= suite_.grid[a].values.size();
+  }
+  const std::size_t planner_i = static_cast<std::size_t>(rest % suite_.planners.size());
+  const std::uint64_t scene_k = rest / suite_.planners.size();
+  const Scene sc = scene(scene_k);
+  const std::string& planner = suite_.planners[planner_i];
+
+  SweepCase c;
+  c.index = static_cast<std::size_t>(index);
+  c.planner = planner;
+  c.scenario = sc.scenario;
+  c.scenario_hash = sc.hash;
+  c.family = sc.family;
+  c.seed = suite_.seeds[seed_i];
+  c.wall_clock_limit_s = suite_.wall_clock_limit_s;
+  // Layers: the scenario's overrides, the suite's fixed ones ("*" for the keys this planner has,
+  // then its own), then the grid point.
+  std::vector<ParamLayer> layers = scenario_param_layers(*sc.scenario, planner);
+  const ParamSet defaults(find_planner(planner).declare());
+  for (const std::string& who : {std::string("*"), planner})
+    for (const auto& [name, kv] : suite_.planner_params) {
+      if (name != who) continue;
+      ParamLayer layer;
+      layer.skip_unknown = who == "*";
+      for (const SuiteParam& p : kv) {
+        layer.entries.push_back({p.key, std::nullopt, p.text, p.where});
+        if (!layer.skip_unknown || defaults.has(p.key)) c.overrides.emplace_back(p.key, p.text);  // recorded as text
+      }
+      layers.push_back(std::move(layer));
+    }
+  ParamLayer grid_layer;
+  for (std::size_t a = 0; a < suite_.grid.size(); ++a) {
+    const GridAxis& axis = suite_.grid[a];
+    const std::string& text = axis.values[digit[a]];
+    c.overrides.emplace_back(axis.key, text);
+    c.grid_point.emplace_back(axis.key, text);
+    grid_layer.entries.push_back({axis.key, std::nullopt, text,
+                                  digit[a] < axis.value_where.size() ? axis.value_where[digit[a]] : axis.where});
+  }
+  layers.push_back(std::move(grid_layer));
+  try {
+    c.params = resolve_params(planner, layers);
+  } catch (const InputError& e) {
+    throw InputError(suite_.file + ": planner '" + planner + "' on scenario '" + sc.scenario->name + "': " + e.what());
+  }
+  c.id = hash_hex(content_hash(case_canonical_text(c)));
+  return c;
+}
+
+std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool(std::size_t, std::size_t)>& progress) {
+  // Every case held in memory: limited to kMaxSuiteCases (SuiteCases computes any one of more).
+  const SuiteCases lazy(suite);
+  if (lazy.size() > kMaxSuiteCases)
+    throw InputError(suite.file + ": suite '" + suite.name + "' expands to " + format_number(double(lazy.size())) +
+                     " cases; the limit is " + std::to_string(kMaxSuiteCases));
+  const std::size_t total = static_cast<std::size_t>(lazy.size());
   std::vector<SweepCase> cases;
-  cases.reserve(static_cast<std::size_t>(total));
+  cases.reserve(total);
   std::set<std::string> ids;
-  for (const auto& scene : scenes)
-    for (const auto& planner : suite.planners) {
-      // Fixed overrides: "*" for the keys this planner has, then its own.
-      const ParamSet defaults(find_planner(planner).declare());
-      std::vector<std::pair<std::string, std::string>> fixed;
-      for (const auto& [who, kv] : suite.planner_params)
-        if (who == "*")
-          for (const auto& [k, v] : kv)
-            if (defaults.has(k)) fixed.emplace_back(k, v);
-      for (const auto& [who, kv] : suite.planner_params)
-        if (who == planner) fixed.insert(fixed.end(), kv.begin(), kv.end());
-      for (const auto& point : points)
-        for (std::uint64_t seed : suite.seeds) {
-          SweepCase c;
-          c.index = cases.size();
-          c.planner = planner;
-          c.scenario = scene.scenario;
-          c.scenario_hash = scene.hash;
-          c.family = scene.family;
-          c.seed = seed;
-          c.overrides = fixed;
-          c.overrides.insert(c.overrides.end(), point.begin(), point.end());
-          c.grid_point = point;
-          c.wall_clock_limit_s = suite.wall_clock_limit_s;
-          try {
-            c.params = resolve_params(planner, *scene.scenario, c.overrides);
-          } catch (const InputError& e) {
-            throw InputError(suite.file + ": planner '" + planner + "' on scenario '" + scene.scenario->name +
-                             "': " + e.what());
-          }
-          c.id = hash_hex(content_hash(case_canonical_text(c)));
-          if (progress && cases.size() % 1000 == 999 && !progress(cases.size() + 1, static_cast<std::size_t>(total)))
-            throw ExpansionStopped();
-          if (!ids.insert(c.id).second)
-            throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + planner +
-                             "', scenario '" + scene.scenario->name + "', seed " + std::to_string(seed) +
-                             "); remove the duplicate scenario or grid value");
-          cases.push_back(std::move(c));
-        }
-    }
+  for (std::size_t k = 0; k < total; ++k) {
+    SweepCase c = lazy.at(k);
+    if (progress && cases.size() % 1000 == 999 && !progress(cases.size() + 1, total)) throw ExpansionStopped();
+    if (!ids.insert(c.id).second)
+      throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + c.planner +
+                       "', scenario '" + c.scenario->name + "', seed " + std::to_string(c.seed) +
+                       "); remove the duplicate scenario or grid value");
+    cases.push_back(std::move(c));
+  }
   return cases;
 }
 

@@ -57,6 +57,14 @@ struct GridAxis {
   std::string key;                  // planner parameter key (without "planner.")
   std::vector<std::string> values;  // as text, in file order
   SourceLocation where;
+  std::vector<SourceLocation> value_where;  // each value's place (errors name it)
+};
+
+// One fixed parameter override of a suite's planner_params section.
+struct SuiteParam {
+  std::string key;
+  std::string text;     // the value as text (parsed like --set)
+  SourceLocation where;
 };
 
 struct Suite {
@@ -66,8 +74,8 @@ struct Suite {
   std::vector<ScenarioSource> scenarios;
   std::vector<std::uint64_t> seeds{1};
   std::vector<GridAxis> grid;
-  // Fixed overrides per planner name ("*": every planner that has the key), as KEY=VALUE text.
-  std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> planner_params;
+  // Fixed overrides per planner name ("*": every planner that has the key), in file order.
+  std::vector<std::pair<std::string, std::vector<SuiteParam>>> planner_params;
   double wall_clock_limit_s = 0.0;  // per episode, 0 = none
 };
 
@@ -84,6 +92,35 @@ struct SweepCase {
   std::vector<std::pair<std::string, std::string>> grid_point; // the grid part only
   ParamSet params;                         // resolved planner parameters
   double wall_clock_limit_s = 0.0;
+};
+
+// A suite's cases computed from their index, without holding them: case k is the k-th of the
+// order expand_suite gives (scenario sources in file order, generated seeds ascending, then
+// planners, grid points with the first key slowest, then seeds), decoded from k as a mixed-radix
+// number. Memory does not grow with the number of cases (the scenario files are loaded once; a
+// generated scene is generated when a case needs it, the last one kept). Construction checks the
+// planner names; at(k) resolves case k's parameters (InputError naming the suite file's place).
+// The limit kMaxLazySuiteCases refuses absurd products (the count overflowing, or more cases
+// than could ever run).
+inline constexpr std::uint64_t kMaxLazySuiteCases = 1000000000000ULL;  // 10^12
+class SuiteCases {
+ public:
+  explicit SuiteCases(const Suite& suite);
+  std::uint64_t size() const { return total_; }
+  SweepCase at(std::uint64_t index) const;
+
+ private:
+  struct Scene {
+    std::shared_ptr<const Scenario> scenario;
+    std::string hash, family;
+  };
+  Scene scene(std::uint64_t k) const;
+  const Suite& suite_;
+  std::vector<Scene> files_;                  // loaded file scenarios, by source
+  std::vector<std::uint64_t> source_first_;   // first scene number of each source
+  std::uint64_t scenes_ = 0, total_ = 0;
+  mutable std::uint64_t cached_k_ = ~0ULL;    // the last generated scene
+  mutable Scene cached_;
 };
 
 // Loads a suite file; scenario file paths are resolved relative to the suite's folder.
