@@ -1,9 +1,9 @@
 #include "cli_common.hpp"
 
-#include <cstdio>
 #include <filesystem>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/format.hpp"
 
 namespace occnav::cli {
 
@@ -22,13 +22,7 @@ std::vector<std::pair<std::string, std::string>> parse_set_options(const std::ve
   return out;
 }
 
-std::string fmt(double x, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  return buf;
-}
-
-std::string fmt_or_dash(double x, int digits) { return x < 0.0 ? "-" : fmt(x, digits); }
+std::string fmt(double x, int digits) { return format_fixed(x, digits); }
 
 std::string collision_text(const EpisodeMetrics& m) {
   if (!m.collision) return "no";

@@ -14,9 +14,8 @@ namespace occnav::cli {
 // the argument when it has no '=' or its key does not start with "planner.".
 std::vector<std::pair<std::string, std::string>> parse_set_options(const std::vector<std::string>& args);
 
-// A number with `digits` decimals, or "-" for a negative sentinel (e.g. time_to_goal = -1).
+// A number with `digits` decimals (format_fixed: printf "%.*f", NaN as "nan").
 std::string fmt(double x, int digits = 3);
-std::string fmt_or_dash(double x, int digits = 3);
 
 // "yes (t=5.37 s, block_a)" or "no".
 std::string collision_text(const EpisodeMetrics& m);

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "output_staging.hpp"
+#include "occnav/core/format.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/video.hpp"
@@ -46,12 +47,6 @@ struct RenderArgs {
   std::string velocity_vector;
   bool force = false;
 };
-
-std::string fmt_time(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", t);
-  return buf;
-}
 
 json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -271,7 +266,7 @@ int run(const RenderArgs& a) {
   const double t_end = e.record.steps.back().t;
   for (double t : so.times)
     if (t < 0.0 || t > t_end + 1e-9)
-      throw InputError("--times: " + fmt_time(t) + " s is outside the recorded episode (0 to " + fmt_time(t_end) + " s)");
+      throw InputError("--times: " + format_general(t, 6) + " s is outside the recorded episode (0 to " + format_general(t_end, 6) + " s)");
   so.events = a.events || a.times.empty();  // default: the event moments
   if (so.times.empty() && event_snapshot_times(e.scenario, e.record).empty()) {
     std::cout << "no events recorded; rendering the last step\n";

@@ -1,24 +1,13 @@
 #include "occnav/planning/params.hpp"
 
+#include "occnav/core/format.hpp"
+
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 namespace occnav {
 
 namespace {
-
-std::string fmt_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // Prefer the shortest text that reads back to the same double.
-  for (int prec = 1; prec <= 17; ++prec) {
-    char b2[64];
-    std::snprintf(b2, sizeof b2, "%.*g", prec, v);
-    if (std::strtod(b2, nullptr) == v) return b2;
-  }
-  return buf;
-}
 
 // A decimal number only: strtod would also read hexadecimal ("0x10"), "inf" and "nan".
 bool parse_double(const std::string& t, double& out) {
@@ -41,10 +30,10 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 std::string to_text(const ParamValue& v) {
-  if (const double* d = std::get_if<double>(&v)) return fmt_number(*d);
+  if (const double* d = std::get_if<double>(&v)) return format_roundtrip_g(*d);
   if (const auto* l = std::get_if<std::vector<double>>(&v)) {
     std::string s = "[";
-    for (std::size_t i = 0; i < l->size(); ++i) s += (i ? ", " : "") + fmt_number((*l)[i]);
+    for (std::size_t i = 0; i < l->size(); ++i) s += (i ? ", " : "") + format_roundtrip_g((*l)[i]);
     return s + "]";
   }
   return std::get<std::string>(v);
@@ -77,8 +66,8 @@ void ParamSet::set(const std::string& key, const ParamValue& value, const Source
   const std::string shown = to_text(value);
   auto check_range = [&](double x) {
     if (!std::isfinite(x) || x < d.min || x > d.max)
-      throw InputError(loc, "value " + fmt_number(x) + " out of range [" + fmt_number(d.min) + ", " +
-                                fmt_number(d.max) + "]" + (d.unit.empty() ? "" : " " + d.unit));
+      throw InputError(loc, "value " + format_roundtrip_g(x) + " out of range [" + format_roundtrip_g(d.min) + ", " +
+                                format_roundtrip_g(d.max) + "]" + (d.unit.empty() ? "" : " " + d.unit));
   };
   switch (d.kind) {
     case ParamKind::kNumber:

@@ -71,6 +71,13 @@ const Plan& Planner::plan(const Observation& obs) {
   return plan_;
 }
 
+const Plan& Planner::plan_raw(const Observation& obs) {
+  check_observation(obs);
+  plan_.clear();
+  do_plan(obs, plan_);
+  return plan_;
+}
+
 void Planner::reset(std::uint64_t seed) {
   plan_.clear();
   do_reset(seed);

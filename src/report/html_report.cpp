@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "occnav/core/format.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/renderer.hpp"
 
@@ -23,12 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 // JSON inside <script>: "</" must not end the element.
 std::string script_json(const json& j) {
@@ -82,23 +77,23 @@ std::string page_tail() { return std::string("<script>") + report_assets::kRepla
 
 // A cell of our table: the mean with its 95% interval (or the plain value for one episode).
 std::string metric_cell(const Interval& iv, const std::string& metric, std::size_t episodes) {
-  std::string s = "<td class=\"num\" data-metric=\"" + metric + "\" data-value=\"" + fmt("%.17g", iv.estimate) + "\"";
-  if (episodes > 1) s += " data-lo=\"" + fmt("%.17g", iv.lo) + "\" data-hi=\"" + fmt("%.17g", iv.hi) + "\"";
-  s += ">" + fmt("%.2f", iv.estimate);
+  std::string s = "<td class=\"num\" data-metric=\"" + metric + "\" data-value=\"" + format_general(iv.estimate, 17) + "\"";
+  if (episodes > 1) s += " data-lo=\"" + format_general(iv.lo, 17) + "\" data-hi=\"" + format_general(iv.hi, 17) + "\"";
+  s += ">" + format_fixed(iv.estimate, 2);
   if (episodes > 1)
-    s += " ± " + fmt("%.2f", 0.5 * (iv.hi - iv.lo)) + "<br><span class=\"iv\">[" + fmt("%.2f", iv.lo) + ", " +
-         fmt("%.2f", iv.hi) + "]</span>";
+    s += " ± " + format_fixed(0.5 * (iv.hi - iv.lo), 2) + "<br><span class=\"iv\">[" + format_fixed(iv.lo, 2) + ", " +
+         format_fixed(iv.hi, 2) + "]</span>";
   return s + "</td>";
 }
 std::string collision_cell(const TableRow& r) {
   std::string s = "<td class=\"num\" data-metric=\"collisions\" data-value=\"" + std::to_string(r.collisions) + "\">";
   if (r.episodes == 1) return s + (r.collisions ? "YES" : "NO") + "</td>";
-  return s + std::to_string(r.collisions) + "/" + std::to_string(r.episodes) + " (" + fmt("%.0f", 100 * r.collision.estimate) +
-         "%)<br><span class=\"iv\">[" + fmt("%.0f", 100 * r.collision.lo) + "%, " + fmt("%.0f", 100 * r.collision.hi) +
+  return s + std::to_string(r.collisions) + "/" + std::to_string(r.episodes) + " (" + format_fixed(100 * r.collision.estimate, 0) +
+         "%)<br><span class=\"iv\">[" + format_fixed(100 * r.collision.lo, 0) + "%, " + format_fixed(100 * r.collision.hi, 0) +
          "%]</span></td>";
 }
 std::string paper_cell(const PaperRow* p, double PaperRow::*field) {
-  return p ? "<td class=\"num paper\">" + fmt("%.2f", p->*field) + "</td>" : "<td class=\"paper\"></td>";
+  return p ? "<td class=\"num paper\">" + format_fixed(p->*field, 2) + "</td>" : "<td class=\"paper\"></td>";
 }
 
 // Our table with the paper's value beside each of our cells.
@@ -115,8 +110,8 @@ std::string section_table(const ReportSection& sec) {
       if (t1 && r.variant.empty() && pr.planner == r.planner) p = &pr;
       if (!t1 && std::abs(std::atof(pr.algorithm.c_str()) - r.t_c) < 1e-9) p = &pr;
     }
-    const std::string key = t1 ? r.planner + (r.variant.empty() ? "" : "[" + r.variant + "]") : fmt("%g", r.t_c);
-    h += "<tr class=\"ours\" data-row=\"" + html_escape(key) + "\"><td>" + md_inline(t1 ? r.algorithm : fmt("%g", r.t_c)) + "</td>";
+    const std::string key = t1 ? r.planner + (r.variant.empty() ? "" : "[" + r.variant + "]") : format_general(r.t_c, 6);
+    h += "<tr class=\"ours\" data-row=\"" + html_escape(key) + "\"><td>" + md_inline(t1 ? r.algorithm : format_general(r.t_c, 6)) + "</td>";
     if (t1) h += collision_cell(r) + (p ? "<td class=\"paper\">" + p->collision + "</td>" : "<td class=\"paper\"></td>");
     h += metric_cell(r.lat_vel_range, "lat_vel_range", r.episodes) + paper_cell(p, &PaperRow::lat_vel_range);
     h += metric_cell(r.peak_lat_acc, "peak_lat_acc", r.episodes) + paper_cell(p, &PaperRow::peak_lat_acc);
@@ -162,7 +157,7 @@ std::string strip_plot(const ReportSection& sec, const std::string& metric, cons
   for (double v = std::ceil(lo / tick) * tick; v <= hi; v += tick)
     s << "<line x1=\"" << X0 << "\" x2=\"" << X1 << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
       << "\" stroke=\"#e4e4e4\"/><text x=\"" << X0 - 4 << "\" y=\"" << Y(v) + 3 << "\" text-anchor=\"end\">"
-      << fmt(tick < 1 ? "%.1f" : "%.0f", v) << "</text>";
+      << format_fixed(v, tick < 1 ? 1 : 0) << "</text>";
   for (std::size_t i = 0; i < cols.size(); ++i) {
     const auto& [key, vals] = cols[i];
     const double cx = X0 + cw * (i + 0.5);
@@ -172,14 +167,14 @@ std::string strip_plot(const ReportSection& sec, const std::string& metric, cons
     for (std::size_t k = 0; k < vals.size(); ++k) {
       const double jitter = (std::fmod(k * 0.6180339887, 1.0) - 0.5) * 0.55 * cw;  // golden-ratio spread
       s << "<circle cx=\"" << cx + jitter << "\" cy=\"" << Y(vals[k]) << "\" r=\"2.4\" fill=\"" << colour
-        << "\" fill-opacity=\"0.55\"><title>" << html_escape(key) << ": " << fmt("%.3f", vals[k]) << "</title></circle>";
+        << "\" fill-opacity=\"0.55\"><title>" << html_escape(key) << ": " << format_fixed(vals[k], 3) << "</title></circle>";
     }
     if (!vals.empty()) {
       const Interval iv = vals.size() >= 2 ? mean_interval(vals) : Interval{vals[0], vals[0], vals[0], 1};
       s << "<line x1=\"" << cx << "\" x2=\"" << cx << "\" y1=\"" << Y(iv.lo) << "\" y2=\"" << Y(iv.hi)
         << "\" stroke=\"#111\" stroke-width=\"1.5\"/><line x1=\"" << cx - 0.32 * cw << "\" x2=\"" << cx + 0.32 * cw
         << "\" y1=\"" << Y(iv.estimate) << "\" y2=\"" << Y(iv.estimate) << "\" stroke=\"#111\" stroke-width=\"2.2\""
-        << " data-mean=\"" << fmt("%.17g", iv.estimate) << "\"/>";
+        << " data-mean=\"" << format_general(iv.estimate, 17) << "\"/>";
     }
     std::string shown = key;  // "cmpc[consensus_steps=8]" → "cmpc N_c=8", to fit under its column
     if (const auto p = shown.find("[consensus_steps="); p != std::string::npos)
@@ -222,7 +217,7 @@ std::string metrics_table(const json& result) {
   const json metrics = result.is_object() ? result.value("metrics", json::object()) : json::object();
   for (const auto& [k, v] : metrics.items())
     h += "<tr><td>" + html_escape(k) + "</td><td class=\"num\" data-metric=\"" + html_escape(k) + "\">" +
-         html_escape(v.is_number_float() ? fmt("%.4g", v.get<double>()) : v.dump()) + "</td></tr>\n";
+         html_escape(v.is_number_float() ? format_general(v.get<double>(), 4) : v.dump()) + "</td></tr>\n";
   return h + "</table>\n";
 }
 

@@ -272,20 +272,6 @@ std::string NumberRange::describe() const {
   return s;
 }
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  // Whole numbers in plain notation ("100000", not "1e+05"); they read back exactly.
-  if (v == std::floor(v) && std::abs(v) < 1e15) {
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return v == 0.0 ? std::string("0") : std::string(buf);
-  }
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec != std::errc()) return std::to_string(v);
-  return std::string(buf, ptr);
-}
-
 std::string closest_match(std::string_view word, const std::vector<std::string_view>& candidates) {
   std::string best;
   std::size_t best_d = std::numeric_limits<std::size_t>::max();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/format.hpp"
 #include "occnav/episode/metrics.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "occnav/sweep/table.hpp"
@@ -18,12 +19,7 @@ namespace {
 
 constexpr const char* kBaselineFormat = "occnav-baseline/1";
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return format_general(v, 4, NonFinite::na); }
 
 struct GroupStats {
   std::size_t episodes = 0, failed = 0;

@@ -11,16 +11,14 @@
 #include <vector>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/format.hpp"
 #include "occnav/core/rng.hpp"
 #include "occnav/scenario/scenario.hpp"
 
 namespace occnav::generator_parts {
 
-inline std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+// Ten significant digits, printf "%.10g".
+inline std::string fmt(double v) { return format_general(v, 10); }
 
 // A finite number from `text`, or an InputError naming `where` and the key.
 double parse_number(const std::string& key, const std::string& text, const std::string& where);

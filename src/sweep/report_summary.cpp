@@ -1,9 +1,9 @@
 #include "occnav/sweep/report_summary.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <set>
 
+#include "occnav/core/format.hpp"
 #include "occnav/sweep/scene_family.hpp"
 
 namespace occnav {
@@ -32,15 +32,11 @@ std::string paper_table_md(TableLayout layout) {
   for (const PaperRow& r : paper_rows(layout)) {
     const bool best = t1 && r.planner == "cmpc";  // the paper prints its method in bold
     const auto cell = [&](const std::string& text) { return best ? "**" + text + "**" : text; };
-    char nums[96];
-    std::snprintf(nums, sizeof nums, "%.2f", r.lat_vel_range);
     std::string line = "| " + cell(r.algorithm) + " | ";
     if (t1) line += cell(r.collision) + " | ";
-    line += cell(nums) + " | ";
-    std::snprintf(nums, sizeof nums, "%.2f", r.peak_lat_acc);
-    line += cell(nums) + " | ";
-    std::snprintf(nums, sizeof nums, "%.2f", r.solve_ms);
-    line += cell(nums) + " |\n";
+    line += cell(format_fixed(r.lat_vel_range, 2)) + " | ";
+    line += cell(format_fixed(r.peak_lat_acc, 2)) + " | ";
+    line += cell(format_fixed(r.solve_ms, 2)) + " |\n";
     s += line;
   }
   return s;

@@ -1,4 +1,5 @@
 #include "occnav/sweep/reproduce.hpp"
+#include "occnav/core/format.hpp"
 #include "occnav/sweep/report_summary.hpp"
 
 #include <chrono>
@@ -20,16 +21,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kMarker = ".occnav-reproduce";
 
-std::string f1(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-std::string f2(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+// One and two decimals as printf "%.1f" / "%.2f" writes them (NaN as "nan").
+std::string f1(double v) { return format_fixed(v, 1); }
+std::string f2(double v) { return format_fixed(v, 2); }
 
 const TableRow* row_of(const Table* t, const std::string& planner) {
   if (!t) return nullptr;

@@ -1,7 +1,5 @@
 #include "occnav/sweep/sweep.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "occnav/core/process.hpp"
 #include "occnav/episode/result_io.hpp"
 
 namespace occnav {
@@ -19,43 +18,6 @@ namespace occnav {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Output of a program run with an argument vector (no shell); empty when it fails.
-std::string run_program(const std::vector<std::string>& argv, bool& ok) {
-  ok = false;
-  // Everything the child needs is prepared before fork(): after it, in a multithreaded process,
-  // the child may only make async-signal-safe calls (no malloc, no stdio).
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  int fd[2];
-  if (pipe(fd) != 0) return "";
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd[0]);
-    close(fd[1]);
-    return "";
-  }
-  if (pid == 0) {
-    dup2(fd[1], STDOUT_FILENO);
-    const int devnull = open("/dev/null", O_WRONLY);
-    if (devnull >= 0) dup2(devnull, STDERR_FILENO);
-    close(fd[0]);
-    close(fd[1]);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  close(fd[1]);
-  std::string out;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  return out;
-}
 
 std::string ordered_params_text(const ParamSet& p) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -115,11 +77,12 @@ nlohmann::json sweep_manifest() {
   if (m.contains("cpu_model") && !m.contains("cpu")) m["cpu"] = m["cpu_model"];
   // Dirty flag of the source tree this binary was built from, at run time. The generated outputs
   // (results/, baselines/) do not count: a run that rewrites them is not a modified source.
-  bool ok = false;
-  const std::string status = run_program({"git", "-C", OCCNAV_SOURCE_DIR, "status", "--porcelain", "--untracked-files=no",
-                                          "--", ".", ":(exclude)results", ":(exclude)baselines"},
-                                         ok);
-  if (ok) m["git_dirty"] = !status.empty();
+  SpawnOptions quiet;
+  quiet.stderr_to = SpawnOptions::Output::discard;
+  const ProcessResult git = run_process({"git", "-C", OCCNAV_SOURCE_DIR, "status", "--porcelain", "--untracked-files=no",
+                                         "--", ".", ":(exclude)results", ":(exclude)baselines"},
+                                        quiet);
+  if (git.exit_code == 0) m["git_dirty"] = !git.out.empty();
   else m["git_dirty"] = false, m["git_dirty_unknown"] = true;
   char host[256] = {0};
   if (gethostname(host, sizeof host - 1) == 0) m["host"] = host;

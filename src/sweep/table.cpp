@@ -9,29 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/format.hpp"
 #include "occnav/planning/registry.hpp"
 
 namespace occnav {
 
 namespace {
 
-std::string f2(double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-std::string g6(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-std::string pct(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * v);
-  return buf;
-}
+std::string f2(double v) { return format_fixed(v, 2, NonFinite::na); }
+std::string g6(double v) { return format_general(v, 6, NonFinite::empty); }
+std::string pct(double v) { return format_percent(v, 0); }
 
 // Row order: the paper's Table I order, then the other registered planners in registry order.
 int registry_rank(const std::string& planner) {

@@ -26,6 +26,12 @@ class Planner {
   // status kFallback. The returned reference stays valid until the next call.
   const Plan& plan(const Observation& obs);
 
+  // Test seam for the planner contract test (tests/unit/planners/contract_test.cpp): the planner's
+  // own output for `obs`, as do_plan() leaves it - before plan() replaces a non-finite control,
+  // clamps it to the car's limits and times the call. Validates `obs` as plan() does and advances
+  // the planner's state exactly as plan() would; episodes never call it.
+  const Plan& plan_raw(const Observation& obs);
+
   // Forgets everything learnt in an episode (warm starts, beliefs); `seed` is the episode seed.
   void reset(std::uint64_t seed);
 

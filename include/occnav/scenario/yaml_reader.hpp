@@ -32,6 +32,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "occnav/core/error.hpp"
+#include "occnav/core/format.hpp"  // format_number, used with the readers' messages
 #include "occnav/core/geometry.hpp"
 
 namespace occnav {
@@ -67,8 +68,6 @@ struct NumberRange {
   std::string describe() const;
 };
 
-// Shortest decimal text that reads back to exactly `v` ("1.5", "0.1", "1e-07", "nan", "inf").
-std::string format_number(double v);
 
 // Reads a whole input file as text. Throws InputError (naming the path) when the path does not
 // exist, is a directory or not a regular file, cannot be read, or is larger than `max_bytes`.

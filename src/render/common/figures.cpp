@@ -10,7 +10,8 @@
 
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/snapshot.hpp"
-#include "process.hpp"
+#include "occnav/core/process.hpp"
+#include "occnav/core/temp_dir.hpp"
 
 namespace occnav {
 
@@ -129,7 +130,7 @@ void write_velocity_figure(const std::vector<VelocitySeries>& series, const std:
     throw RenderUnavailable("figures unavailable: gnuplot is not on PATH (Debian: apt-get install gnuplot-nox)");
 
   // Data: one file per series, columns t, v_lon, v_lat.
-  render_detail::TempDir tmp("fig");
+  TempDir tmp("fig");
   double t_max = 0.0;
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string path = tmp.path() + "/" + series_name(i);
@@ -160,8 +161,12 @@ void write_velocity_figure(const std::vector<VelocitySeries>& series, const std:
     script += velocity_plot_script(vector_terminal, vector_name, series, finite_events, o, t_max);
   std::ofstream(tmp.path() + "/" + kScriptName) << script;
 
-  const render_detail::ProcessResult r = render_detail::run_program({"gnuplot", kScriptName}, tmp.path());
-  if (r.exit_code != 0) throw InputError("gnuplot failed (exit " + std::to_string(r.exit_code) + "): " + r.output);
+  SpawnOptions spawn;
+  spawn.cwd = tmp.path();  // the script names its outputs relative to the folder
+  const ProcessResult r = run_process({"gnuplot", kScriptName}, spawn);
+  if (r.exit_code != 0)
+    throw InputError("gnuplot failed (exit " + std::to_string(r.exit_code) + "): " +
+                     (r.started ? output_tail(r.out) : r.error));
   // Both outputs exist complete before either replaces anything.
   if (!o.png_path.empty()) install_file_atomic(tmp.path() + "/" + kRasterName, o.png_path);
   if (!o.vector_path.empty()) install_file_atomic(tmp.path() + "/" + vector_name, o.vector_path);

@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "occnav/render/snapshot.hpp"
-#include "pipe_process.hpp"
+#include "occnav/core/process.hpp"
 
 namespace occnav {
 
-bool program_on_path(const std::string& program) { return !render_detail::find_on_path(program).empty(); }
+bool program_on_path(const std::string& program) { return !find_program(program).empty(); }
 
 VideoInfo write_episode_video(const Scenario& scenario, const EpisodeRecord& record, const VideoOptions& o) {
   if (o.path.empty()) throw InputError("video: no output path");
@@ -48,22 +48,27 @@ VideoInfo write_episode_video(const Scenario& scenario, const EpisodeRecord& rec
   argv.push_back("file:" + tmp);
 
   VideoInfo info;
-  render_detail::ProcessResult r;
+  ProcessResult r;
   bool fed = true;
   {
-    render_detail::PipeProcess ffmpeg(argv);
+    SpawnOptions spawn;
+    spawn.stdin_pipe = true;
+    spawn.stdout_to = SpawnOptions::Output::capture;
+    spawn.stderr_to = SpawnOptions::Output::merge;
+    Process ffmpeg(argv, spawn);
+    if (!ffmpeg.started()) throw InputError(ffmpeg.error());
     for (int i = 0; i < static_cast<int>(record.steps.size()) && fed; i += o.every) {
       const Image img = i == 0 ? std::move(first) : frame(i);
       if (img.width != width || img.height != height) break;  // cannot happen: one RenderOptions
       fed = ffmpeg.write(img.rgba.data(), img.rgba.size());
       if (fed) ++info.frames;
     }
-    r = ffmpeg.finish();
+    r = ffmpeg.wait();
   }
   if (r.exit_code != 0 || !fed) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw InputError("ffmpeg failed writing '" + o.path + "' (exit " + std::to_string(r.exit_code) + "): " + r.output);
+    throw InputError("ffmpeg failed writing '" + o.path + "' (exit " + std::to_string(r.exit_code) + "): " + output_tail(r.out));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, o.path, ec);

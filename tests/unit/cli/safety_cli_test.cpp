@@ -10,7 +10,6 @@
 #include <sys/resource.h>
 #include <sys/file.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -24,8 +23,6 @@
 #include <nlohmann/json.hpp>
 
 #include "occnav_process.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -49,31 +46,16 @@ struct Outcome {
 };
 
 // occnav with a file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored): every write past `bytes` fails
-// with EFBIG, as on a full disk.
-Outcome run_with_file_limit(const std::vector<std::string>& args, const fs::path& dir, rlim_t bytes) {
-  const fs::path out = dir / ".limited-output";
-  std::vector<std::string> all = {OCCNAV_BINARY};
+// with EFBIG, as on a full disk. util-linux's prlimit sets the limit and runs occnav; SIGXFSZ is
+// ignored here, and an ignored signal stays ignored in the children.
+Outcome run_with_file_limit(const std::vector<std::string>& args, const fs::path& /*dir*/, rlim_t bytes) {
+  std::vector<std::string> all = {"prlimit", "--fsize=" + std::to_string(bytes), "--", OCCNAV_BINARY};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    signal(SIGXFSZ, SIG_IGN);
-    struct rlimit rl {bytes, bytes};
-    setrlimit(RLIMIT_FSIZE, &rl);
-    execv(OCCNAV_BINARY, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
+  ::signal(SIGXFSZ, SIG_IGN);
+  const occnav::ProcessResult p = occnav::run_process(all);
   Outcome o;
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  o.text = slurp(out);
-  fs::remove(out);
+  o.code = p.started ? p.code() : -1;
+  o.text = p.started ? p.out : p.error;
   return o;
 }
 

@@ -7,23 +7,18 @@
 // the tests render into DIR, for looking at.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "demo_scene.hpp"
+#include "occnav/core/process.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/render/figures.hpp"
 #include "occnav/render/renderer.hpp"
 #include "occnav/render/snapshot.hpp"
 #include "occnav/render/video.hpp"
-
-extern char** environ;
 
 namespace occnav {
 namespace {
@@ -326,23 +321,7 @@ TEST(Render, VelocityFigure) {
 }
 
 // Runs argv (no shell) and returns its stdout; "" when it cannot run.
-std::string capture(const std::vector<std::string>& argv, const fs::path& out_file) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return "";
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::ifstream in(out_file);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+std::string capture(const std::vector<std::string>& argv) { return run_process(argv).out; }
 
 // 25 steps of the demo episode, the robot moving 0.1 m a step.
 EpisodeRecord demo_record(const Scenario& s) {
@@ -388,8 +367,7 @@ TEST(Render, VideoNeedsFfmpeg) {
   EXPECT_DOUBLE_EQ(info.duration_s, 2.5);
   const std::string probe =
       capture({"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-               "stream=codec_name,width,height,nb_read_frames,pix_fmt:format=duration", "-of", "default=nw=1", o.path},
-              dir / "probe.txt");
+               "stream=codec_name,width,height,nb_read_frames,pix_fmt:format=duration", "-of", "default=nw=1", o.path});
   EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=120"), std::string::npos) << probe;

@@ -1,14 +1,11 @@
 // A tiny headless-Chromium driver for the report tests: the browser started from an argument
-// vector (posix_spawn, no shell) in its own process group, with a fresh profile, no network
+// vector (occnav::Process, no shell) in its own process group, with a fresh profile, no network
 // services, a time budget of virtual time for the page's scripts and a wall-clock timeout after
 // which the whole group is killed. --dump-dom gives the DOM after the scripts ran, --screenshot
 // a PNG; console messages (--enable-logging=stderr) land in `log`.
 #pragma once
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -20,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "occnav/core/process.hpp"
 
 namespace occnav::testing {
 
@@ -57,42 +54,22 @@ inline BrowserRun run_chromium(const std::string& url, const std::vector<std::st
                                    "--virtual-time-budget=" + std::to_string(virtual_ms)};
   args.insert(args.end(), mode_args.begin(), mode_args.end());
   args.push_back(url);
-  const std::filesystem::path out = work / "chromium.out", err = work / "chromium.err";
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
+  SpawnOptions o;
+  o.stderr_to = SpawnOptions::Output::capture;
+  o.new_process_group = true;
+  Process browser(args, o);
   BrowserRun r;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) return r;
+  if (!browser.started()) return r;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  int status = 0;
   bool done = false;
-  while (!done && std::chrono::steady_clock::now() < deadline) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) done = true;
-    else std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (!done) {
-    ::kill(-pid, SIGKILL);
-    waitpid(pid, &status, 0);
-  } else {
-    ::kill(-pid, SIGKILL);  // helpers left behind by the browser, if any
-  }
-  r.ok = done && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  r.out = slurp(out);
-  r.log = slurp(err);
+  while (!(done = browser.poll()) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (!done) browser.signal(SIGKILL);    // the timeout: the whole group
+  else ::kill(-browser.pid(), SIGKILL);  // helpers left behind by the browser, if any
+  const occnav::ProcessResult p = browser.wait();
+  r.ok = done && p.exit_code == 0;
+  r.out = p.out;
+  r.log = p.err;
   std::filesystem::remove_all(profile);
   return r;
 }

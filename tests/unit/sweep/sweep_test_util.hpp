@@ -1,14 +1,17 @@
-// Helpers shared by the sweep tests: temporary folders, tiny suites, a fake episode.
+// Helpers shared by the sweep tests: temporary folders, tiny suites, a fake episode, a run of the
+// built binary.
 #pragma once
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <unistd.h>
 #include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "occnav/core/process.hpp"
 #include "occnav/scenario/loader.hpp"
 #include "occnav/scenario/yaml_reader.hpp"
 #include "occnav/sweep/hash.hpp"
@@ -84,5 +87,17 @@ inline EpisodeResult fake_episode(const Scenario& s, const EpisodeOptions& o) {
   r.metrics.steps = 80;
   return r;
 }
+
+#ifdef OCCNAV_BINARY
+// The built occnav binary (OCCNAV_BINARY) started with `args`, stdin from /dev/null, stdout and
+// stderr appended to `log`; the caller signals it and waits (Process::signal, wait().code()).
+inline std::unique_ptr<Process> start_occnav(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  std::vector<std::string> argv = {OCCNAV_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  SpawnOptions o;
+  o.append_to = log.string();
+  return std::make_unique<Process>(argv, o);
+}
+#endif
 
 }  // namespace occnav::test

@@ -3,12 +3,9 @@
 // uninterrupted one; through the binary, SIGINT stops a sweep of long episodes within moments and
 // a second signal ends it at once. A database file that is another program's SQLite database is
 // refused, untouched.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -24,8 +21,6 @@
 #include "occnav/sweep/results_db.hpp"
 #include "occnav/sweep/sweep.hpp"
 #include "sweep_test_util.hpp"
-
-extern char** environ;
 
 namespace occnav {
 namespace {
@@ -107,29 +102,6 @@ TEST(SweepSignals, ASweepRefusesADatabaseOfAnotherProgram) {
   EXPECT_THROW(ResultsDb::open_existing(db_path), InputError);
 }
 
-pid_t spawn_occnav(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<std::string> all = {OCCNAV_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, OCCNAV_BINARY, &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 // Long cmpc episodes: a 400 m corridor with a 400 s time limit takes far longer than the
 // moments the test waits.
 std::string long_suite(const test::TempDir& dir) {
@@ -144,17 +116,17 @@ TEST(SweepSignals, SigintStopsInFlightEpisodesAtOnceAndASecondSignalEndsTheProce
   const fs::path log = dir.path / "log.txt";
   for (int second : {0, 1}) {
     const std::string out = dir.file(second ? "b" : "a");
-    const pid_t pid = spawn_occnav({"sweep", suite, "--out", out, "--jobs", "2", "--quiet"}, log);
-    ASSERT_GT(pid, 0);
+    const auto sweep = test::start_occnav({"sweep", suite, "--out", out, "--jobs", "2", "--quiet"}, log);
+    ASSERT_TRUE(sweep->started()) << sweep->error();
     // Wait until the episodes are under way (the database exists), then a little more.
     const auto deadline = Clock::now() + std::chrono::seconds(20);
     while (!fs::exists(out + "/long.db") && Clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     const auto t0 = Clock::now();
-    ::kill(pid, SIGINT);
-    if (second) ::kill(pid, SIGINT);
-    const int code = wait_for(pid);
+    sweep->signal(SIGINT);
+    if (second) sweep->signal(SIGINT);
+    const int code = sweep->wait().code();
     const double took = std::chrono::duration<double>(Clock::now() - t0).count();
     if (second) {
       // The first signal's handler reset itself: the second ends the process (or it had stopped).
