@@ -1,6 +1,8 @@
 // The generator's guarantees over many seeds: a passage exists at the start, every mover is
 // hidden from the start pose, the scene validates, and the result is a pure function of the seed.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <gmock/gmock.h>
 
 #include "occnav/scenario/loader.hpp"
@@ -43,10 +45,28 @@ TEST(Generator, DenseAndManyMovers) {
   p.density = 0.2;
   p.movers = 4;
   for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
     const Scenario s = generate_corridor(p, seed);
     EXPECT_TRUE(passage_exists(s, 0.0, p.length, -5.0, 5.0));
-    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-      if (s.obstacles[i].motion) EXPECT_TRUE(occluded_from(s, s.robot.start, static_cast<int>(i)));
+    std::size_t movers = 0, statics = 0;
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      if (s.obstacles[i].motion) {
+        ++movers;
+        EXPECT_TRUE(occluded_from(s, s.robot.start, static_cast<int>(i)));
+      } else {
+        ++statics;
+      }
+    }
+    // Exactly the movers asked for, each with its own occluder among the static blocks.
+    EXPECT_EQ(movers, 4u);
+    EXPECT_GE(statics, movers);
+    // Static blocks up to the density asked for (an upper bound: a block without room is left
+    // out): the obstacle zone runs from start + start_clear to goal - goal_clear across the
+    // width, 10 m x (distance - 5 m - 3 m); each block covers 1.5 m x 1.5 m.
+    const double zone = p.width * (s.robot.goal.x - s.robot.start.p.x - p.start_clear - p.goal_clear);
+    const double asked = p.density * zone / (p.block * p.block);
+    EXPECT_LE(static_cast<double>(statics), std::round(asked));
+    EXPECT_GE(static_cast<double>(statics), 0.75 * asked) << statics << " of " << asked;
   }
 }
 
