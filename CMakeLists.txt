@@ -65,6 +65,15 @@ find_package(PkgConfig)
 add_library(occnav_warnings INTERFACE)
 target_compile_options(occnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                        -Wno-missing-field-initializers)
+# CI turns warnings into errors (scripts/test with CI=true or OCCNAV_WERROR=1): our code only,
+# since occnav_warnings is linked PRIVATE into our own targets.
+option(OCCNAV_WERROR "Treat warnings in occnav's own code as errors" OFF)
+if(OCCNAV_WERROR)
+  # -Wrestrict stays a warning: GCC 12 reports it wrongly inside libstdc++'s inlined string
+  # concatenation ("o" + std::to_string(i); GCC bug 105329).
+  target_compile_options(occnav_warnings INTERFACE -Werror
+                         $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=restrict>)
+endif()
 
 # The git commit, written into a generated source on every build (cmake/write_git_commit.cmake),
 # so results name the commit the binary was built from, not the one at configure time.
@@ -82,15 +91,12 @@ function(occnav_layer name)
     file(GLOB_RECURSE s CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${d}/*.cpp)
     list(APPEND srcs ${s})
   endforeach()
-  if(srcs)
-    add_library(${name} STATIC ${srcs})
-    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-    target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE occnav_warnings)
-  else()  # a layer with no sources yet is a header-only interface
-    add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR}/include)
-    target_link_libraries(${name} INTERFACE ${L_DEPS})
+  if(NOT srcs)
+    message(FATAL_ERROR "occnav_layer(${name}): no sources under src/${L_DIRS}")
   endif()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE occnav_warnings)
 endfunction()
 
 occnav_layer(occnav_base DIRS core scenario DEPS yaml-cpp)

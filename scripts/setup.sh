@@ -10,7 +10,7 @@ OCCNAV_JOBS="${OCCNAV_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 # bindings, tests and example plots, and the single-node Slurm cluster of the cluster test.
 OCCNAV_PACKAGES=(cmake g++ make pkg-config git libeigen3-dev libbox2d-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libtbb-dev libsqlite3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev
+  libosmesa6-dev libpng-dev gnuplot-nox coinor-libipopt-dev clang libclang-rt-14-dev clang-format
   ffmpeg chromium
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   slurm-wlm munge)
@@ -35,8 +35,9 @@ occnav_install_packages() {
 occnav_build() {
   local extra=("$@") log
   log="$(mktemp)"
-  # Configure once (Release); later runs only rebuild what changed.
-  if [ ! -f "$OCCNAV_BUILD/CMakeCache.txt" ]; then
+  # Configure once (Release); later runs only rebuild what changed. Options given (e.g.
+  # -DOCCNAV_WERROR=ON) are applied to an existing build folder too.
+  if [ ! -f "$OCCNAV_BUILD/CMakeCache.txt" ] || [ ${#extra[@]} -gt 0 ]; then
     echo "occnav: configuring a Release build in $OCCNAV_BUILD" >&2
     if ! cmake -S "$OCCNAV_ROOT" -B "$OCCNAV_BUILD" -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >"$log" 2>&1; then
       cat "$log" >&2

@@ -10,6 +10,7 @@ function(occnav_unit_tests layer lib)
   endif()
   add_executable(test_${layer} ${srcs})
   target_link_libraries(test_${layer} PRIVATE ${lib} GTest::gtest_main GTest::gmock occnav_warnings ${ARGN})
+  target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # "support/..." helpers
   target_compile_definitions(test_${layer} PRIVATE OCCNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              OCCNAV_BINARY="$<TARGET_FILE:occnav>")
   if(OCCNAV_SANITIZE)

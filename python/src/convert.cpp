@@ -8,17 +8,6 @@ namespace occnav::py_bind {
 
 namespace {
 
-const char* kind_name(ParamKind k) {
-  switch (k) {
-    case ParamKind::kNumber: return "number";
-    case ParamKind::kInteger: return "integer";
-    case ParamKind::kBool: return "bool";
-    case ParamKind::kList: return "list";
-    case ParamKind::kChoice: return "choice";
-  }
-  return "number";
-}
-
 py::tuple xy(Vec2 p) { return py::make_tuple(p.x, p.y); }
 
 // A 1-D array of `n` entries filled by `get(i)`.

@@ -13,17 +13,6 @@ namespace occnav::cli {
 
 namespace {
 
-const char* kind_name(ParamKind k) {
-  switch (k) {
-    case ParamKind::kNumber: return "number";
-    case ParamKind::kInteger: return "integer";
-    case ParamKind::kBool: return "bool";
-    case ParamKind::kList: return "list";
-    case ParamKind::kChoice: return "choice";
-  }
-  return "?";
-}
-
 // A number as a person writes it: whole numbers without exponent, ±1e300 bounds as ±inf.
 std::string number_text(double x) {
   if (x <= -1e299) return "-inf";

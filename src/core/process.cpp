@@ -57,8 +57,8 @@ Process::Process(const std::vector<std::string>& argv, const SpawnOptions& o)
   }
   std::string exe = find_program(argv[0]);
   if (exe.empty()) {
-    result_.error = argv[0] + (argv[0].find('/') != std::string::npos ? ": not found or not executable"
-                                                                        : ": not found on PATH");
+    result_.error =
+        argv[0] + (argv[0].find('/') != std::string::npos ? ": not found or not executable" : ": not found on PATH");
     return;
   }
   exe = std::filesystem::absolute(exe).string();  // still valid after the child's chdir

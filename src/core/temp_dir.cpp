@@ -12,7 +12,8 @@ namespace occnav {
 
 TempDir::TempDir(const std::string& tag) {
   std::string pattern = (std::filesystem::temp_directory_path() / ("occnav-" + tag + "-XXXXXX")).string();
-  if (!mkdtemp(pattern.data())) throw InputError("cannot create a temporary folder: " + std::string(std::strerror(errno)));
+  if (!mkdtemp(pattern.data()))
+    throw InputError("cannot create a temporary folder: " + std::string(std::strerror(errno)));
   path_ = pattern;
 }
 

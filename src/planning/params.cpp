@@ -29,6 +29,17 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
+const char* kind_name(ParamKind k) {
+  switch (k) {
+    case ParamKind::kNumber: return "number";
+    case ParamKind::kInteger: return "integer";
+    case ParamKind::kBool: return "bool";
+    case ParamKind::kList: return "list";
+    case ParamKind::kChoice: return "choice";
+  }
+  return "?";
+}
+
 std::string to_text(const ParamValue& v) {
   if (const double* d = std::get_if<double>(&v)) return format_roundtrip_g(*d);
   if (const auto* l = std::get_if<std::vector<double>>(&v)) {

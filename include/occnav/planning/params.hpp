@@ -13,6 +13,10 @@ namespace occnav {
 
 enum class ParamKind { kNumber, kInteger, kBool, kList, kChoice };
 
+// The kind's name in listings (`occnav planners`, the Python module): "number", "integer",
+// "bool", "list", "choice".
+const char* kind_name(ParamKind k);
+
 struct ParamDecl {
   std::string key;
   ParamKind kind = ParamKind::kNumber;

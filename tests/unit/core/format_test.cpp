@@ -21,7 +21,7 @@ TEST(Format, FixedRoundsTheExactBinaryValue) {
   EXPECT_EQ(format_fixed(1.005, 2), "1.00");   // 1.00499999999999989341858963598497211933135986328125
   EXPECT_EQ(format_fixed(1234.5, 0), "1234");  // tie to even
   EXPECT_EQ(format_fixed(1235.5, 0), "1236");
-  EXPECT_EQ(format_fixed(0.05, 1), "0.1");     // 0.05000000000000000277: above the tie
+  EXPECT_EQ(format_fixed(0.05, 1), "0.1");  // 0.05000000000000000277: above the tie
   EXPECT_EQ(format_fixed(7.0, 3), "7.000");
   EXPECT_EQ(format_fixed(1e20, 1), "100000000000000000000.0");
   EXPECT_EQ(format_fixed(-2.5, 0), "-2");
@@ -53,10 +53,10 @@ TEST(Format, NonFiniteVariants) {
 TEST(Format, GeneralSignificantDigits) {
   EXPECT_EQ(format_general(0.0001234, 4), "0.0001234");  // exponent -4: still fixed
   EXPECT_EQ(format_general(0.00001234, 4), "1.234e-05");
-  EXPECT_EQ(format_general(123456.0, 4), "1.235e+05");   // 1.23456 -> 1.235 (above the tie)
-  EXPECT_EQ(format_general(1234.0, 4), "1234");          // exponent 3 < 4: fixed
-  EXPECT_EQ(format_general(12345.0, 4), "1.234e+04");    // 1.2345 is a tie: to even
-  EXPECT_EQ(format_general(2.5, 6), "2.5");              // trailing zeros dropped
+  EXPECT_EQ(format_general(123456.0, 4), "1.235e+05");  // 1.23456 -> 1.235 (above the tie)
+  EXPECT_EQ(format_general(1234.0, 4), "1234");         // exponent 3 < 4: fixed
+  EXPECT_EQ(format_general(12345.0, 4), "1.234e+04");   // 1.2345 is a tie: to even
+  EXPECT_EQ(format_general(2.5, 6), "2.5");             // trailing zeros dropped
   EXPECT_EQ(format_general(100.0, 6), "100");
   EXPECT_EQ(format_general(0.1, 17), "0.10000000000000001");
   EXPECT_EQ(format_general(-0.0, 6), "-0");
@@ -66,7 +66,7 @@ TEST(Format, GeneralSignificantDigits) {
 
 TEST(Format, Percent) {
   EXPECT_EQ(format_percent(0.25), "25%");
-  EXPECT_EQ(format_percent(0.125), "12%");   // 12.5: tie to even
+  EXPECT_EQ(format_percent(0.125), "12%");  // 12.5: tie to even
   EXPECT_EQ(format_percent(1.0), "100%");
   EXPECT_EQ(format_percent(0.3333, 1), "33.3%");
   EXPECT_EQ(format_percent(-0.0), "-0%");
@@ -77,7 +77,7 @@ TEST(Format, RoundtripGIsTheShortestExactG) {
   EXPECT_EQ(format_roundtrip_g(1.5), "1.5");
   EXPECT_EQ(format_roundtrip_g(100000.0), "1e+05");
   EXPECT_EQ(format_roundtrip_g(123456.0), "123456");
-  EXPECT_EQ(format_roundtrip_g(1.0 / 3.0), "0.3333333333333333");    // 16 digits suffice
+  EXPECT_EQ(format_roundtrip_g(1.0 / 3.0), "0.3333333333333333");   // 16 digits suffice
   EXPECT_EQ(format_roundtrip_g(0.1 + 0.2), "0.30000000000000004");  // 17 needed
   EXPECT_EQ(format_roundtrip_g(0.0001), "0.0001");
   EXPECT_EQ(format_roundtrip_g(-0.0), "-0");

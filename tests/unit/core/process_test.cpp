@@ -30,8 +30,8 @@ TEST(Process, ExitCodesAreReported) {
 TEST(Process, ArgumentsArePassedVerbatimWithoutAShell) {
   // printf '%s|' repeats its format for every argument: each argument appears once, unchanged,
   // between bars. A shell would split "a b", expand $HOME and '*', and run "; echo pwned".
-  const std::vector<std::string> args = {"a b", "it's", "\"quoted\"", "$HOME", "*", "; echo pwned", "", "tab\there",
-                                         "back\\slash", "new\nline"};
+  const std::vector<std::string> args = {"a b",          "it's", "\"quoted\"", "$HOME",       "*",
+                                         "; echo pwned", "",     "tab\there",  "back\\slash", "new\nline"};
   std::vector<std::string> argv = {"printf", "%s|"};
   argv.insert(argv.end(), args.begin(), args.end());
   const ProcessResult r = run_process(argv);

@@ -5,25 +5,16 @@
 
 #include "occnav/episode/episode.hpp"
 #include "occnav/planning/registry.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
 Scenario occluded() {
-  Scenario s;
-  s.name = "occluded";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {20.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {20.0, 0.0}};
+  Scenario s = test::straight_road("occluded", 20.0);
   s.sim.time_limit = 30.0;
-  ObstacleSpec occluder;
-  occluder.name = "occluder";
-  occluder.box = {{6.0, 1.6}, {1.5, 1.5}, 0.0};
-  ObstacleSpec mover;
-  mover.name = "mover";
-  mover.box = {{9.0, 2.4}, {1.5, 1.5}, 0.0};
-  mover.motion = LateralMotion{2.0, -0.8, 4.0};
-  s.obstacles = {occluder, mover};
+  s.obstacles = {test::block_spec("occluder", {6.0, 1.6}),
+                 test::block_spec("mover", {9.0, 2.4}, LateralMotion{2.0, -0.8, 4.0})};
   return s;
 }
 

@@ -3,16 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "occnav/episode/episode.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
 Scenario open_road() {
-  Scenario s;
-  s.name = "open-road";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {30.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {30.0, 0.0}};
+  Scenario s = test::straight_road("open-road", 30.0);
   s.sim.time_limit = 40.0;
   return s;
 }

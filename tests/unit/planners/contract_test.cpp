@@ -15,27 +15,12 @@
 #include <vector>
 
 #include "occnav/planning/registry.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-Scenario contract_scenario() {
-  Scenario s;
-  s.name = "contract";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {30.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {30.0, 0.0}};
-  return s;
-}
-
-VisibleObstacle block(int id, Vec2 c, Vec2 vel = {}) {
-  VisibleObstacle o;
-  o.id = id;
-  o.box = {c, {1.5, 1.5}, 0.0};
-  o.bound = o.box.bounding_circle();
-  o.velocity = vel;
-  return o;
-}
+Scenario contract_scenario() { return test::straight_road("contract", 30.0); }
 
 struct Situation {
   const char* what;
@@ -124,19 +109,7 @@ std::vector<std::string> run_situations(Planner& planner, const Scenario& scenar
   for (const auto& sit : situations) {
     v = sit.v;
     for (int k = 0; k < 5; ++k, ++step) {
-      Observation obs;
-      obs.t = 0.1 * step;
-      obs.step = step;
-      obs.seed = seed;
-      obs.pose = pose;
-      obs.v = v;
-      obs.omega = omega;
-      obs.goal = scenario.robot.goal;
-      obs.v_ref = scenario.robot.v_ref;
-      obs.reference_path = &scenario.reference_path;
-      obs.robot = &scenario.robot;
-      obs.sensor = scenario.sensor;
-      obs.obstacles = sit.obstacles;
+      const Observation obs = test::observe(scenario, step, seed, pose, v, omega, sit.obstacles);
       const Plan& raw = planner.plan_raw(obs);
       const std::size_t before = violations.size();
       check_raw_plan(planner, obs, raw, run + ", " + sit.what + ", step " + std::to_string(step), violations);
@@ -205,14 +178,7 @@ TEST_P(PlannerContract, PlanReturnsFiniteControlsWithinLimits) {
   const Scenario scenario = contract_scenario();
   auto planner = make_planner(GetParam(), scenario);
   planner->reset(7);
-  Observation obs;
-  obs.pose = scenario.robot.start;
-  obs.goal = scenario.robot.goal;
-  obs.v_ref = scenario.robot.v_ref;
-  obs.reference_path = &scenario.reference_path;
-  obs.robot = &scenario.robot;
-  obs.sensor = scenario.sensor;
-  obs.obstacles = {block(0, {6.0, 1.6})};
+  const Observation obs = test::observe(scenario, 0, 7, scenario.robot.start, 0.0, 0.0, {block(0, {6.0, 1.6})});
   const Plan& plan = planner->plan(obs);
   ASSERT_TRUE(std::isfinite(plan.v_cmd) && std::isfinite(plan.omega_cmd));
   EXPECT_GE(plan.v_cmd, scenario.robot.min_speed);
@@ -292,8 +258,8 @@ std::vector<std::string> registered_names() {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(registered_names()),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& test_info) {
+                           std::string n = test_info.param;
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;

@@ -6,42 +6,17 @@
 #include <numeric>
 
 #include "occnav/planners/control_tree.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-Scenario road() {
-  Scenario s;
-  s.name = "control-tree-test";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {30.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {30.0, 0.0}};
-  return s;
-}
+Scenario road() { return test::straight_road("control-tree-test", 30.0); }
 
-VisibleObstacle block(int id, Vec2 c) {
-  VisibleObstacle o;
-  o.id = id;
-  o.box = {c, {1.5, 1.5}, 0.0};
-  o.bound = o.box.bounding_circle();
-  return o;
-}
+VisibleObstacle block(int id, Vec2 c) { return test::visible_block(id, c); }
 
 Observation observe(const Scenario& s, int step, Pose pose, double v, std::vector<VisibleObstacle> obstacles) {
-  Observation obs;
-  obs.t = 0.1 * step;
-  obs.step = step;
-  obs.seed = 11;
-  obs.pose = pose;
-  obs.v = v;
-  obs.goal = s.robot.goal;
-  obs.v_ref = s.robot.v_ref;
-  obs.reference_path = &s.reference_path;
-  obs.robot = &s.robot;
-  obs.sensor = s.sensor;
-  obs.default_obstacle_size = s.default_obstacle_size;
-  obs.obstacles = std::move(obstacles);
-  return obs;
+  return test::observe(s, step, 11, pose, v, 0.0, std::move(obstacles));
 }
 
 ParamSet defaults() { return ParamSet(control_tree_params()); }

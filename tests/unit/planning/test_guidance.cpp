@@ -6,17 +6,12 @@
 
 #include "occnav/core/rng.hpp"
 #include "occnav/planning/guidance.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-VisibleObstacle block(int id, Vec2 c) {
-  VisibleObstacle o;
-  o.id = id;
-  o.box = {c, {1.5, 1.5}, 0.0};
-  o.bound = o.box.bounding_circle();
-  return o;
-}
+VisibleObstacle block(int id, Vec2 c) { return test::visible_block(id, c); }
 
 struct Scene {
   RobotSpec robot;

@@ -12,18 +12,12 @@
 #include "occnav/core/rng.hpp"
 #include "occnav/sim/spatial_grid.hpp"
 #include "occnav/sim/world.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-Scenario empty_scene() {
-  Scenario s;
-  s.name = "grid";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {50.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {50.0, 0.0}};
-  return s;
-}
+Scenario empty_scene() { return test::straight_road("grid", 50.0); }
 
 Scenario random_scene(std::uint64_t seed, int n) {
   Scenario s = empty_scene();

@@ -7,6 +7,7 @@
 
 #include "occnav/sim/vehicle.hpp"
 #include "occnav/sim/world.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
@@ -14,21 +15,10 @@ namespace {
 constexpr double kDt = 0.01;  // physics step, s
 
 // A scenario along +x with the car at the origin; obstacles added by the tests.
-Scenario base_scenario() {
-  Scenario s;
-  s.name = "test";
-  s.robot.start = {{0.0, 0.0}, 0.0};
-  s.robot.goal = {30.0, 0.0};
-  s.reference_path = {{0.0, 0.0}, {30.0, 0.0}};
-  return s;
-}
+Scenario base_scenario() { return test::straight_road("test", 30.0); }
 
 ObstacleSpec block(const char* name, Vec2 c, std::optional<LateralMotion> motion = std::nullopt) {
-  ObstacleSpec o;
-  o.name = name;
-  o.box = {c, {1.5, 1.5}, 0.0};
-  o.motion = motion;
-  return o;
+  return test::block_spec(name, c, motion);
 }
 
 // Drives the car along +x at constant speed `v` (pose set directly) until the first contact;
