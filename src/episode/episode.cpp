@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 
+#include "occnav/planning/episode_observation.hpp"
 #include "occnav/planning/registry.hpp"
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
@@ -235,15 +236,7 @@ EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const Episo
   m.st.triggered.assign(m.n_obstacles, 0);
   m.hidden_at_start.assign(m.n_obstacles, 0);
 
-  Observation& obs = m.obs;
-  obs.seed = seed;
-  obs.goal = scenario.robot.goal;
-  obs.v_ref = scenario.robot.v_ref;
-  obs.reference_path = &scenario.reference_path;
-  obs.sensor = scenario.sensor;
-  obs.robot = &scenario.robot;
-  obs.default_obstacle_size = scenario.default_obstacle_size;
-  obs.control_period = m.control_dt;
+  m.obs = episode_observation(scenario, seed, m.control_dt);
 
   m.result.scenario_name = scenario.name;
   m.result.seed = seed;

@@ -1,9 +1,9 @@
 #include "occnav/planning/params.hpp"
 
-#include "occnav/core/format.hpp"
-
 #include <cmath>
 #include <sstream>
+
+#include "occnav/core/format.hpp"
 
 namespace occnav {
 

@@ -37,6 +37,7 @@
 
 #include "occnav/oracle/ipopt_oracle.hpp"
 #include "occnav/planners/cmpc.hpp"
+#include "occnav/planning/episode_observation.hpp"
 #include "occnav/planning/registry.hpp"
 #include "occnav/planning/solver/consensus_solver.hpp"
 #include "occnav/planning/solver/problem_io.hpp"
@@ -93,15 +94,7 @@ void record_episode(const Scenario& scenario, const std::string& driver_name, in
   vehicle.reset(scenario.robot.start);
   const Perception perception(scenario.sensor, world);
   planner->reset(scenario.seed);
-  Observation obs;
-  obs.seed = scenario.seed;
-  obs.goal = scenario.robot.goal;
-  obs.v_ref = scenario.robot.v_ref;
-  obs.reference_path = &scenario.reference_path;
-  obs.sensor = scenario.sensor;
-  obs.robot = &scenario.robot;
-  obs.default_obstacle_size = scenario.default_obstacle_size;
-  obs.control_period = dt * static_cast<double>(substeps);
+  Observation obs = episode_observation(scenario, scenario.seed, dt * static_cast<double>(substeps));
   std::vector<char> visible;
   int taken = 0, control_step = 0, last_call = -1;
   for (long ps = 0; ps < max_steps && taken < quota; ++ps) {

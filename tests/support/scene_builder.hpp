@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "occnav/planning/episode_observation.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/scenario/scenario.hpp"
 
@@ -51,19 +52,12 @@ inline VisibleObstacle visible_block(int id, Vec2 c, Vec2 velocity = {}) {
 // `s` must outlive it.
 inline Observation observe(const Scenario& s, int step, std::uint64_t seed, Pose pose, double v, double omega,
                            std::vector<VisibleObstacle> obstacles) {
-  Observation obs;
+  Observation obs = episode_observation(s, seed, 0.1);
   obs.t = 0.1 * step;
   obs.step = step;
-  obs.seed = seed;
   obs.pose = pose;
   obs.v = v;
   obs.omega = omega;
-  obs.goal = s.robot.goal;
-  obs.v_ref = s.robot.v_ref;
-  obs.reference_path = &s.reference_path;
-  obs.robot = &s.robot;
-  obs.sensor = s.sensor;
-  obs.default_obstacle_size = s.default_obstacle_size;
   obs.obstacles = std::move(obstacles);
   return obs;
 }

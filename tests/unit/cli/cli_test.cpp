@@ -18,8 +18,6 @@
 #include <nlohmann/json.hpp>
 #include "occnav_process.hpp"
 
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;

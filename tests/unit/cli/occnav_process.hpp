@@ -53,6 +53,17 @@ inline ProcessResult run_occnav(const std::vector<std::string>& args, const std:
   return r;
 }
 
+// The bytes of file `p` ("" when it cannot be read), and a file written with exactly `text`.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+inline void spit(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 // A test with its own empty folder, dir_ = <tmp>/occnav-<prefix>-<pid>-<test name>, made before
 // and removed after each test.
 class TempDirTest : public ::testing::Test {

@@ -22,6 +22,8 @@ namespace {
 
 Scenario contract_scenario() { return test::straight_road("contract", 30.0); }
 
+VisibleObstacle block(int id, Vec2 c, Vec2 vel = {}) { return test::visible_block(id, c, vel); }
+
 struct Situation {
   const char* what;
   std::vector<VisibleObstacle> obstacles;

@@ -33,13 +33,6 @@ struct BrowserRun {
   std::string log;        // stderr (console messages as "INFO:CONSOLE" lines)
 };
 
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Loads `url` headless. `mode_args` is {"--dump-dom"} or {"--screenshot=FILE", "--window-size=W,H"}.
 inline BrowserRun run_chromium(const std::string& url, const std::vector<std::string>& mode_args,
                                const std::filesystem::path& work, int virtual_ms = 3000, int timeout_s = 90) {
