@@ -59,7 +59,9 @@ TEST(CrossingGenerator, GuaranteesAndLayoutHoldOverManySeeds) {
       const double side = occ.box.c.y > 0 ? 1.0 : -1.0;
       for (const ObstacleSpec* b : blocks) {
         const bool overlaps_x = b->box.c.x + hb > occ.box.c.x - hb - 4.0 && b->box.c.x - hb < mov.box.c.x + hb + 4.0;
-        if (overlaps_x && b->box.c.y * side < 0.0) EXPECT_GE(std::abs(b->box.c.y) - hb, 7.5 - 1e-9) << b->name;
+        if (overlaps_x && b->box.c.y * side < 0.0) {
+          EXPECT_GE(std::abs(b->box.c.y) - hb, 7.5 - 1e-9) << b->name;
+        }
       }
     }
     // Alternate sides, at least 9 m apart along the route.
