@@ -226,7 +226,7 @@ void bind_episode(py::module_& m) {
         const auto& mm = r.result.metrics;
         return "<occnav.Result " + r.result.planner + " on '" + r.result.scenario_name + "' seed " +
                std::to_string(r.result.seed) + ": " + (mm.collision ? "collision" : "no collision") + ", " +
-               (mm.success ? "goal" : "no goal") + ", " + r.result.status + ">";
+               (mm.goal_reached ? "goal" : "no goal") + ", " + r.result.status + ">";
       });
 
   m.def(

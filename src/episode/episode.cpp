@@ -161,8 +161,11 @@ struct EpisodeSim::Impl {
           const int i = o.id;
           if (st.seen[i]) continue;
           st.seen[i] = 1;
-          if (hidden_at_start[i])
-            rec.events.push_back({t, EventKind::kFirstSeen, i, scenario.obstacles[i].name + " first seen"});
+          if (hidden_at_start[i]) {
+            EpisodeEvent e{t, EventKind::kFirstSeen, i, scenario.obstacles[i].name + " first seen"};
+            encounter(i, e);
+            rec.events.push_back(e);
+          }
         }
         obs.t = t;
         obs.step = st.control_step;
@@ -177,6 +180,14 @@ struct EpisodeSim::Impl {
     }
   }
 
+  // The encounter geometry of obstacle i now (EpisodeEvent::distance, lead).
+  void encounter(int i, EpisodeEvent& e) const {
+    const OrientedBox box = world.obstacle_box(i);
+    e.distance = box_distance(vehicle.footprint(), box);
+    e.lead = project_on_path(scenario.reference_path, box.c).s -
+             project_on_path(scenario.reference_path, vehicle.state().pose.p).s;
+  }
+
   // One physics step: the car integrates first, then the world follows it and reports contacts.
   void physics_step() {
     EpisodeRecord& rec = result.record;
@@ -184,12 +195,15 @@ struct EpisodeSim::Impl {
     world.step(dt, vehicle.state().pose, vehicle.state().velocity);
     ++st.physics_step;
     const double t1 = now();
+    rec.peak_body_lat_acc = std::max(rec.peak_body_lat_acc, std::abs(vehicle.state().v * vehicle.state().omega));
     if (std::abs(vehicle.state().v) >= options.stall_speed) st.stall_since = t1;
 
     for (const int i : world.new_triggers()) {  // movers started in this step, index order
       if (st.triggered[i]) continue;
       st.triggered[i] = 1;
-      rec.events.push_back({t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"});
+      EpisodeEvent e{t1, EventKind::kMoverStarted, i, scenario.obstacles[i].name + " started moving"};
+      encounter(i, e);
+      rec.events.push_back(e);
     }
     for (const ContactEvent& c : world.new_contacts()) {
       st.collided = true;

@@ -52,11 +52,32 @@ EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scen
       }
     } else if (e.kind == EventKind::kStalled) {
       m.stalled = true;
-    } else if (e.kind == EventKind::kGoalReached && !m.success) {
-      m.success = true;
+    } else if (e.kind == EventKind::kGoalReached && !m.goal_reached) {
+      m.goal_reached = true;
       m.time_to_goal = e.t;
     }
   }
+  m.success = m.goal_reached && !m.collision;
+  m.peak_lat_acc_body = record.peak_body_lat_acc;
+
+  // Encounters: a mover is met when it started while still ahead of the robot (lead > 0).
+  for (const auto& o : scenario.obstacles) m.movers += o.motion ? 1 : 0;
+  double seen_sum = 0.0, start_sum = 0.0;
+  int seen_n = 0;
+  for (const auto& e : record.events) {
+    if (e.obstacle < 0 || e.obstacle >= static_cast<int>(scenario.obstacles.size())) continue;
+    if (!scenario.obstacles[e.obstacle].motion || !std::isfinite(e.distance)) continue;
+    if (e.kind == EventKind::kMoverStarted) {
+      ++m.movers_started;
+      m.movers_met += e.lead > 0.0 ? 1 : 0;
+      start_sum += e.distance;
+    } else if (e.kind == EventKind::kFirstSeen) {
+      ++seen_n;
+      seen_sum += e.distance;
+    }
+  }
+  if (m.movers_started > 0) m.start_distance_mean = start_sum / m.movers_started;
+  if (seen_n > 0) m.seen_distance_mean = seen_sum / seen_n;
   if (trace.empty()) return m;
 
   // Lateral motion over every row (the final state included): range, population std, peak |a|.
@@ -130,6 +151,7 @@ std::vector<std::pair<std::string, double>> EpisodeMetrics::numeric() const {
       {"plan_ms_p99", plan_ms_p99},
       {"plan_ms_max", plan_ms_max},
       {"success", success ? 1.0 : 0.0},
+      {"goal_reached", goal_reached ? 1.0 : 0.0},
       {"time_to_goal", time_to_goal},
       {"min_clearance", min_clearance},
       {"path_length", path_length},
@@ -143,6 +165,12 @@ std::vector<std::pair<std::string, double>> EpisodeMetrics::numeric() const {
       {"collision_static", collision_static ? 1.0 : 0.0},
       {"stalled", stalled ? 1.0 : 0.0},
       {"stall_clearance", stall_clearance},
+      {"movers", static_cast<double>(movers)},
+      {"movers_started", static_cast<double>(movers_started)},
+      {"movers_met", static_cast<double>(movers_met)},
+      {"seen_distance_mean", seen_distance_mean},
+      {"start_distance_mean", start_distance_mean},
+      {"peak_lat_acc_body", peak_lat_acc_body},
   };
 }
 

@@ -150,8 +150,10 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
   // Metrics in the fixed order of EpisodeMetrics::numeric(); flags as booleans, counts as integers.
   json metrics = json::object();
   for (const auto& [key, value] : r.metrics.numeric()) {
-    if (key == "collision" || key == "success") metrics[key] = value != 0.0;
-    else if (key == "collision_count" || key == "fallback_count" || key == "steps") metrics[key] = static_cast<long>(value);
+    if (key == "collision" || key == "success" || key == "goal_reached") metrics[key] = value != 0.0;
+    else if (key == "collision_count" || key == "fallback_count" || key == "steps" || key == "movers" ||
+             key == "movers_started" || key == "movers_met")
+      metrics[key] = static_cast<long>(value);
     else metrics[key] = num(value);
   }
   metrics["first_collision_obstacle"] = r.metrics.first_collision_obstacle;
@@ -173,6 +175,8 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
   json events = json::array();
   for (const auto& e : r.record.events) {
     json je = {{"t", e.t}, {"kind", to_string(e.kind)}, {"obstacle", e.obstacle}, {"detail", e.detail}};
+    if (std::isfinite(e.distance)) je["distance"] = e.distance;
+    if (std::isfinite(e.lead)) je["lead"] = e.lead;
     je["obstacle_name"] = e.obstacle >= 0 && e.obstacle < static_cast<int>(scenario.obstacles.size())
                               ? scenario.obstacles[e.obstacle].name
                               : "";

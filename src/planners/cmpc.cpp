@@ -42,8 +42,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"dt", K::kNumber, 0.25, "s", 0.01, 2.0, {}, "planning time step (paper: 0.25)"},
       {"consensus_steps", K::kInteger, double(consensus_steps), "steps", 0, solver::kMaxHorizon, {},
        "N_c, shared first steps of motion (paper: 8, i.e. T_c = 2 s)"},
-      {"executed_branch", K::kChoice, executed_branch, "", 0, 0, {"consensus", "conservative", "efficient"},
-       "whose first input is applied: the consensus mean, the branch with the largest v_obs,max, or the smallest"},
+      {"executed_branch", K::kChoice, executed_branch, "", 0, 0, {"consensus", "conservative", "efficient", "mean"},
+       "whose first input is applied: the consensus segment's (without one, N_c = 0, the most conservative "
+       "branch's, as CMPC-0), the branch with the largest v_obs,max, the smallest, or the branches' mean"},
       {"v_ref", K::kNumber, -1.0, "m/s", -1.0, 20.0, {}, "reference speed; -1 takes the scenario's (paper: 1.8)"},
       // Cost weights, eq. (cost).
       {"w_acc", K::kNumber, 1.8, "", 0.0, big, {}, "weight of C_acc (paper: 1.8)"},
@@ -260,10 +261,13 @@ void CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& gu
 int CmpcPlanner::pick_executed_branch() const {
   const int n = static_cast<int>(branch_vobs_.size());
   if (n == 1) return 0;
-  if (executed_rule_ == "consensus" && problem_.n_consensus > 0) return -1;  // the consensus mean
+  if (executed_rule_ == "mean") return -1;  // the mean of the branches' first inputs
+  if (executed_rule_ == "consensus" && problem_.n_consensus > 0) return -1;  // the consensus segment
+  // "consensus" without a consensus segment (T_c = 0) is CMPC-0: the most conservative branch,
+  // so that `cmpc` at consensus_steps = 0 and `cmpc0` are one configuration.
   if (executed_rule_ == "efficient")
     return static_cast<int>(std::min_element(branch_vobs_.begin(), branch_vobs_.end()) - branch_vobs_.begin());
-  if (executed_rule_ == "conservative")
+  if (executed_rule_ == "conservative" || executed_rule_ == "consensus")
     return static_cast<int>(std::max_element(branch_vobs_.begin(), branch_vobs_.end()) - branch_vobs_.begin());
   return -1;
 }

@@ -296,6 +296,7 @@ std::string report_page(const ReportInput& in) {
       h += "<p class=\"meta\">" + md_inline(sec.goal_reached) +
            " Means ± half-width of the 95% Student-t interval [bounds]; collisions as episodes with a collision / "
            "episodes (rate, Wilson 95% interval). The paper's numbers come from its single Gazebo scenario.</p>\n";
+      if (!sec.encounters.empty()) h += "<p class=\"meta\">" + md_inline(sec.encounters) + "</p>\n";
     }
   }
   h += "<h2 id=\"claims\">The paper's claims, checked against our run</h2>\n";

@@ -81,9 +81,10 @@ std::vector<ReportSection> summarize_part(const std::string& part, TableLayout l
       const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
       auto it = std::find_if(reached.begin(), reached.end(), [&](const auto& e) { return e.first == key; });
       if (it == reached.end()) it = reached.insert(reached.end(), {key, {0, 0}});
-      it->second.first += r.metric("success") > 0.5 ? 1 : 0;
+      it->second.first += r.metric("goal_reached") > 0.5 ? 1 : 0;
       ++it->second.second;
     }
+    sec.encounters = encounter_line(sec.rows);
     std::string line = "Goal reached (episodes): ";
     for (std::size_t i = 0; i < reached.size(); ++i)
       line += (i ? ", " : "") + reached[i].first + " " + std::to_string(reached[i].second.first) + "/" +
@@ -92,6 +93,41 @@ std::vector<ReportSection> summarize_part(const std::string& part, TableLayout l
     out.push_back(std::move(sec));
   }
   return out;
+}
+
+std::string encounter_line(const std::vector<EpisodeRow>& rows) {
+  struct Acc {
+    std::string key;
+    double movers = 0, met = 0, seen_sum = 0, start_sum = 0;
+    int seen_n = 0, start_n = 0;
+  };
+  std::vector<Acc> acc;
+  for (const auto& r : rows) {
+    if (r.status != "ok") continue;
+    const double movers = r.metric("movers");
+    if (!(movers > 0.0)) continue;
+    const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+    auto it = std::find_if(acc.begin(), acc.end(), [&](const Acc& a) { return a.key == key; });
+    if (it == acc.end()) it = acc.insert(acc.end(), Acc{key});
+    it->movers += movers;
+    it->met += r.metric("movers_met");
+    const double seen = r.metric("seen_distance_mean"), start = r.metric("start_distance_mean");
+    if (seen >= 0.0) it->seen_sum += seen, ++it->seen_n;
+    if (start >= 0.0) it->start_sum += start, ++it->start_n;
+  }
+  if (acc.empty()) return "";
+  std::string line = "Hidden movers met (started while still ahead of the robot, of all movers; mean distance "
+                     "from the footprint when first seen / when started): ";
+  for (std::size_t i = 0; i < acc.size(); ++i) {
+    const Acc& a = acc[i];
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s %.0f/%.0f (%.0f%%", a.key.c_str(), a.met, a.movers, 100.0 * a.met / a.movers);
+    std::string cell = buf;
+    if (a.seen_n > 0) std::snprintf(buf, sizeof buf, "; seen at %.1f m", a.seen_sum / a.seen_n), cell += buf;
+    if (a.start_n > 0) std::snprintf(buf, sizeof buf, "; started at %.1f m", a.start_sum / a.start_n), cell += buf;
+    line += (i ? ", " : "") + cell + ")";
+  }
+  return line + ".";
 }
 
 std::vector<FamilyClaims> claims_by_family(const std::vector<ReportSection>& table1,

@@ -307,7 +307,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     r += "The paper's numbers (its Table " + std::string(t1 ? "I" : "II") + "):\n\n" + paper_table_md(part.layout) + "\n";
     for (const ReportSection& sec : part.sections) {
       r += "Ours, on " + sec.scope + " (`" + part.name + "-" + sec.family + ".{md,csv,tex,json}`):\n\n" +
-           format_table(sec.table, TableFormat::kMarkdown) + "\n" + sec.goal_reached + "\n\n";
+           format_table(sec.table, TableFormat::kMarkdown) + "\n" + sec.goal_reached + "\n\n" +
+           (sec.encounters.empty() ? "" : sec.encounters + "\n\n");
       res.summary_text += (t1 ? "Table I" : "Table II") + std::string(" — ") + sec.scope + "\n" +
                           format_table(sec.table, TableFormat::kMarkdown) + "\n";
     }

@@ -20,7 +20,8 @@ struct EpisodeMetrics {
   double peak_lat_acc = 0.0;          // max |lateral acceleration|, m/s²
   double solve_ms_mean = 0.0, solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   double plan_ms_mean = 0.0, plan_ms_p50 = 0.0, plan_ms_p99 = 0.0, plan_ms_max = 0.0;
-  bool success = false;               // reached the goal tolerance within the time limit
+  bool success = false;               // reached the goal tolerance within the time limit, no collision
+  bool goal_reached = false;          // reached the goal tolerance within the time limit
   double time_to_goal = -1.0;         // s, -1 when not reached
   double min_clearance = 0.0;         // smallest footprint-to-obstacle distance, m
   double path_length = 0.0;           // m
@@ -34,6 +35,15 @@ struct EpisodeMetrics {
   bool stalled = false;               // ended by the stall rule (stood still for the stall time)
   double stall_clearance = -1.0;      // footprint clearance when the stall rule fired, m; -1 without
   int steps = 0;                      // control steps
+  // Encounters with the hidden movers (obstacles with a motion): did the claim get tested?
+  int movers = 0;                     // obstacles with a motion in the scenario
+  int movers_started = 0;             // of those, started (their trigger fired)
+  int movers_met = 0;                 // started while still ahead of the robot along the path
+  double seen_distance_mean = -1.0;   // footprint-to-box distance when a hidden mover was first seen, m; -1 if none
+  double start_distance_mean = -1.0;  // footprint-to-box distance when a mover started, m; -1 if none
+  // Peak body-frame lateral acceleration max |v·ω| over every physics step (EpisodeRecord), m/s²;
+  // peak_lat_acc above is the paper-style path-frame figure differentiated at the control rate.
+  double peak_lat_acc_body = 0.0;
 
   // (key, value) in a fixed order; booleans as 0/1. Keys are the ones docs/DESIGN.md §4 names.
   std::vector<std::pair<std::string, double>> numeric() const;

@@ -2,6 +2,7 @@
 // every step's plan and obstacle states so that a renderer can redraw any moment afterwards.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,6 +57,11 @@ struct EpisodeEvent {
   EventKind kind = EventKind::kCollision;
   int obstacle = -1;         // index into the scenario's obstacles, -1 when none
   std::string detail;
+  // Encounter geometry, set for first_seen and mover_started (NaN otherwise): the distance from
+  // the robot's footprint to the obstacle's box at the event, m, and the obstacle's lead along the
+  // reference path (its box centre's path coordinate minus the robot's, m; > 0: still ahead).
+  double distance = std::numeric_limits<double>::quiet_NaN();
+  double lead = std::numeric_limits<double>::quiet_NaN();
 };
 
 // State of the world at one control step, for replay and rendering.
@@ -77,6 +83,10 @@ struct RecordedStep {
 struct EpisodeRecord {
   std::vector<TraceRow> trace;
   std::vector<EpisodeEvent> events;
+  // Largest body-frame lateral acceleration |v·ω| of the car over every physics step, m/s²
+  // (v the rear-axle speed, ω the yaw rate: the rear axle does not slip sideways, so this is the
+  // acceleration normal to its path, independent of the control rate and of the reference path).
+  double peak_body_lat_acc = 0.0;
   std::vector<RecordedStep> steps;   // filled when EpisodeOptions::record_steps is set
 };
 

@@ -33,8 +33,15 @@ struct ReportSection {
   std::string scope;           // "10 generated `crossing` scenes" / "the scenario `paper`"
   Table table;
   std::string goal_reached;    // "Goal reached (episodes): `cmpc` 10/10, ..."
+  // Did the episodes test the claim? Per planner, the hidden movers that started while still
+  // ahead of the robot, of all movers in the episodes, and the mean distances at first sight and
+  // at the start: "Movers met: `cmpc` 12/120 (10%; seen at 3.1 m, started at 1.8 m), ...".
+  std::string encounters;
   std::vector<EpisodeRow> rows;  // the family's episodes
 };
+
+// The encounters line of ReportSection::encounters for `rows` ("" when no episode has a mover).
+std::string encounter_line(const std::vector<EpisodeRow>& rows);
 
 // "N generated `F` scenes" for a generated family, "the scenario `F`" otherwise.
 std::string family_scope(const std::string& family, std::size_t scenes);

@@ -113,7 +113,8 @@ TEST(Metrics, EventsGiveCollisionSuccessAndTimeToGoal) {
   EXPECT_EQ(m.collision_count, 2);
   EXPECT_DOUBLE_EQ(m.first_collision_t, 1.25);
   EXPECT_EQ(m.first_collision_obstacle, "bravo");
-  EXPECT_TRUE(m.success);
+  EXPECT_TRUE(m.goal_reached);
+  EXPECT_FALSE(m.success);  // success is the goal without a collision
   EXPECT_DOUBLE_EQ(m.time_to_goal, 7.5);
   EXPECT_DOUBLE_EQ(m.min_clearance, 0.0);  // a contact is clearance 0
 }
@@ -136,9 +137,10 @@ TEST(Metrics, NumericKeysInFixedOrder) {
   const std::vector<std::string> expected = {
       "collision", "collision_count", "first_collision_t", "lat_vel_range", "lat_vel_std", "peak_lat_acc",
       "solve_ms_mean", "solve_ms_p50", "solve_ms_p99", "solve_ms_max", "plan_ms_mean", "plan_ms_p50",
-      "plan_ms_p99", "plan_ms_max", "success", "time_to_goal", "min_clearance", "path_length", "mean_speed",
+      "plan_ms_p99", "plan_ms_max", "success", "goal_reached", "time_to_goal", "min_clearance", "path_length", "mean_speed",
       "duration", "iterations_mean", "converged_fraction", "fallback_count", "steps",
-      "collision_mover", "collision_static", "stalled", "stall_clearance"};
+      "collision_mover", "collision_static", "stalled", "stall_clearance", "movers", "movers_started",
+      "movers_met", "seen_distance_mean", "start_distance_mean", "peak_lat_acc_body"};
   EpisodeMetrics m;
   m.collision = true;
   m.steps = 12;
@@ -146,8 +148,8 @@ TEST(Metrics, NumericKeysInFixedOrder) {
   ASSERT_EQ(kv.size(), expected.size());
   for (std::size_t i = 0; i < kv.size(); ++i) EXPECT_EQ(kv[i].first, expected[i]);
   EXPECT_EQ(kv[0].second, 1.0);
-  EXPECT_EQ(kv[23].second, 12.0);  // steps
-  EXPECT_EQ(kv.back().second, -1.0);  // stall_clearance when not stalled
+  EXPECT_EQ(kv[24].second, 12.0);  // steps
+  EXPECT_EQ(kv[28].second, -1.0);  // stall_clearance when not stalled
 }
 
 }  // namespace
