@@ -225,26 +225,26 @@ struct World::Impl {
     // step, while fixtures only live in the broad-phase tree. Movers keep a kinematic body each.
     b2BodyDef ground_def;  // static
     b2Body* ground = b2->CreateBody(&ground_def);
+    // A mover's kinematic body at its start pose (a lateral mover also gets its sliding direction).
+    const auto mover_body = [&](const ObstacleSpec& spec, ObstacleState& st) {
+      b2BodyDef def;
+      def.type = b2_kinematicBody;
+      def.allowSleep = false;
+      if (spec.motion) st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
+      def.position = to_b2(st.pose.p);
+      def.angle = static_cast<float>(st.pose.theta);
+      return b2->CreateBody(&def);
+    };
     for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
       const ObstacleSpec& spec = scenario.obstacles[i];
       ObstacleState& st = obstacles[i];
       b2FixtureDef fix;
       fix.userData.pointer = obstacle_tag(static_cast<int>(i));
       if (v2[i] && spec.shape.kind != ShapeSpec::Kind::kBox) {
-        b2Body* body = ground;
-        if (spec.is_mover()) {
-          b2BodyDef def;
-          def.type = b2_kinematicBody;
-          def.allowSleep = false;
-          if (spec.motion) st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
-          def.position = to_b2(st.pose.p);
-          def.angle = static_cast<float>(st.pose.theta);
-          body = b2->CreateBody(&def);
-        }
-        st.body = body;
+        st.body = spec.is_mover() ? mover_body(spec, st) : ground;
         std::vector<ShapePiece> pieces;
         shape_pieces(spec, spec.is_mover() ? Pose{} : st.pose, pieces);
-        add_piece_fixtures(body, pieces, fix);
+        add_piece_fixtures(st.body, pieces, fix);
         if (!spec.is_mover()) st.pieces = std::move(pieces);
         continue;
       }
@@ -255,13 +255,7 @@ struct World::Impl {
         ground->CreateFixture(&fix);
         continue;
       }
-      b2BodyDef def;
-      def.type = b2_kinematicBody;
-      def.allowSleep = false;
-      if (spec.motion) st.lateral = path_left_normal(scenario.reference_path, spec.box.c);
-      def.position = to_b2(st.pose.p);
-      def.angle = static_cast<float>(st.pose.theta);
-      st.body = b2->CreateBody(&def);
+      st.body = mover_body(spec, st);
       const b2PolygonShape shape = exact_box(spec.box.size);
       fix.shape = &shape;
       st.body->CreateFixture(&fix);
