@@ -54,7 +54,7 @@ int generate(const GenerateArgs& a) {
 Command make_generate_command() {
   return {"generate", [](CLI::App& app) -> std::function<int()> {
             auto a = std::make_shared<GenerateArgs>();
-            CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing)");
+            CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing, robust)");
             sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere), crossing (the paper's kind) or robust (varied kinds)");
             sub->add_option("--seed", a->seed, "Generator seed")
                 ->check(seed_validator());
