@@ -184,7 +184,7 @@ struct EpisodeSim::Impl {
   // The encounter geometry of obstacle i now (EpisodeEvent::distance, lead).
   void encounter(int i, EpisodeEvent& e) const {
     const OrientedBox box = world.obstacle_box(i);
-    e.distance = box_distance(vehicle.footprint(), box);
+    e.distance = world.obstacle_distance(i, vehicle.footprint());  // the distance clearance() uses
     e.lead = project_on_path(scenario.reference_path, box.c).s -
              project_on_path(scenario.reference_path, vehicle.state().pose.p).s;
   }

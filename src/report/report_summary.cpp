@@ -8,6 +8,15 @@
 
 namespace occnav {
 
+namespace {
+
+// "`planner`" and, for a grid point, its values: how the summary lines name a planner variant.
+std::string variant_label(const EpisodeRow& r) {
+  return "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+}
+
+}  // namespace
+
 const std::vector<PaperRow>& paper_rows(TableLayout layout) {
   // Quoted from the paper's Tables I and II.
   static const std::vector<PaperRow> t1 = {
@@ -74,7 +83,7 @@ std::vector<ReportSection> summarize_part(const std::string& part, TableLayout l
     std::vector<std::pair<std::string, std::pair<int, int>>> reached;
     for (const auto& r : sec.rows) {
       if (r.status != "ok") continue;
-      const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+      const std::string key = variant_label(r);
       auto it = std::find_if(reached.begin(), reached.end(), [&](const auto& e) { return e.first == key; });
       if (it == reached.end()) it = reached.insert(reached.end(), {key, {0, 0}});
       it->second.first += r.metric("goal_reached") > 0.5 ? 1 : 0;
@@ -102,7 +111,7 @@ std::string encounter_line(const std::vector<EpisodeRow>& rows) {
     if (r.status != "ok") continue;
     const double movers = r.metric("movers");
     if (!(movers > 0.0)) continue;
-    const std::string key = "`" + r.planner + "`" + (r.grid_json.size() > 2 ? " " + r.grid_json : "");
+    const std::string key = variant_label(r);
     auto it = std::find_if(acc.begin(), acc.end(), [&](const Acc& a) { return a.key == key; });
     if (it == acc.end()) it = acc.insert(acc.end(), Acc{key});
     it->movers += movers;

@@ -29,22 +29,19 @@ bool Perception::is_visible(const Pose& pose, int obstacle) const {
     return false;
   }
   const OrientedBox box = world_.obstacle_box(obstacle);
-  const Vec2 centre = box.c;
-  const Vec2 d = centre - pose.p;
-  const double dist = norm(d);
   // The robot's centre inside the box: it is in contact, and sees it (a ray starting inside a
-  // box would not report that box).
+  // box would not report that box). Otherwise range, field of view and line of sight, all on
+  // the centre.
   if (box.contains(pose.p)) return true;
-  // Range and field of view, both on the centre.
-  if (dist > sensor_.range) return false;
-  if (std::abs(wrap_angle(std::atan2(d.y, d.x) - pose.theta)) > 0.5 * sensor_.fov) return false;
-  // Line of sight: the segment to the centre must hit this obstacle before any other.
-  return world_.ray_cast(pose.p, centre).obstacle == obstacle;
+  return sight_line_reaches(pose, obstacle, box.c);
 }
 
 void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, std::vector<char>& visible) const {
   const int n = world_.obstacle_count();
-  out.clear();
+  // `out`'s elements are overwritten in place, so the `parts` of an obstacle of another shape
+  // keep their capacity from one control step to the next (no allocation while the visible set
+  // does not shrink below it).
+  std::size_t used = 0;
   visible.assign(static_cast<std::size_t>(n), 0);
   // Only obstacles whose bounding box comes within range can have their centre within range (or
   // contain the robot); the rest are not visible. Candidates come in index order, as before.
@@ -53,7 +50,13 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
     if (!is_visible(pose, i)) continue;
     visible[static_cast<std::size_t>(i)] = 1;
     const OrientedBox box = world_.obstacle_box(i);
-    out.push_back({i, box, box.bounding_circle(), world_.obstacle_velocity(i)});
+    if (used == out.size()) out.emplace_back();
+    VisibleObstacle& o = out[used++];
+    o.id = i;
+    o.box = box;
+    o.bound = box.bounding_circle();
+    o.velocity = world_.obstacle_velocity(i);
+    o.parts.clear();
     if (!world_.obstacle_is_box(i)) {
       // Any other shape: its pieces, for the planners' circle covers (observation.hpp), as far
       // as the sensor reaches: a piece longer than kMaxPartLength (a long wall segment) is cut
@@ -63,7 +66,7 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
       for (const ShapePiece& p : pieces_) {
         const double len = std::max(p.box.size.x, p.box.size.y);
         if (p.is_circle || len <= kMaxPartLength) {
-          if (p.box.distance_to(pose.p) <= sensor_.range) out.back().parts.push_back({p.box, p.bound_r});
+          if (p.box.distance_to(pose.p) <= sensor_.range) o.parts.push_back({p.box, p.bound_r});
           continue;
         }
         const int cuts = static_cast<int>(std::ceil(len / kMaxPartLength));
@@ -74,11 +77,12 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
           OrientedBox b = p.box;
           b.c = p.box.c + axis * (-0.5 * len + (k + 0.5) * piece);
           (along_x ? b.size.x : b.size.y) = piece;
-          if (b.distance_to(pose.p) <= sensor_.range) out.back().parts.push_back({b, b.bounding_radius()});
+          if (b.distance_to(pose.p) <= sensor_.range) o.parts.push_back({b, b.bounding_radius()});
         }
       }
     }
   }
+  out.resize(used);
 }
 
 }  // namespace occnav

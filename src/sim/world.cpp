@@ -488,6 +488,13 @@ std::vector<int> World::touching() const {
   return out;
 }
 
+double World::obstacle_distance(int i, const OrientedBox& footprint) const {
+  const Impl& w = *impl_;
+  return w.scenario.obstacles[static_cast<std::size_t>(i)].shape.kind != ShapeSpec::Kind::kBox
+             ? pieces_box_distance(w.pieces(i), footprint)
+             : box_distance(footprint, w.box(i));
+}
+
 double World::clearance(const OrientedBox& footprint, int* nearest) const {
   const Impl& w = *impl_;
   double best = std::numeric_limits<double>::infinity();
@@ -495,9 +502,7 @@ double World::clearance(const OrientedBox& footprint, int* nearest) const {
   // Keeps the smallest (distance, index) pair: the lowest index among equal distances, as a
   // plain loop over the obstacles in index order would.
   const auto consider = [&](int i) {
-    const double d = w.scenario.obstacles[static_cast<std::size_t>(i)].shape.kind != ShapeSpec::Kind::kBox
-                         ? pieces_box_distance(w.pieces(i), footprint)
-                         : box_distance(footprint, w.box(i));
+    const double d = obstacle_distance(i, footprint);
     if (d < best || (d == best && i < best_i)) {
       best = d;
       best_i = i;

@@ -58,7 +58,7 @@ struct EpisodeEvent {
   int obstacle = -1;         // index into the scenario's obstacles, -1 when none
   std::string detail;
   // Encounter geometry, set for first_seen and mover_started (NaN otherwise): the distance from
-  // the robot's footprint to the obstacle's box at the event, m, and the obstacle's lead along the
+  // the robot's footprint to the obstacle at the event (World::obstacle_distance), m, and the obstacle's lead along the
   // reference path (its box centre's path coordinate minus the robot's, m; > 0: still ahead).
   double distance = std::numeric_limits<double>::quiet_NaN();
   double lead = std::numeric_limits<double>::quiet_NaN();

@@ -69,9 +69,12 @@ class World {
   RayHit ray_cast(Vec2 a, Vec2 b) const;
   // Distance from `footprint` to the nearest obstacle box at its current place, m (+inf without
   // obstacles); `nearest` (if given) gets that obstacle's index, the lowest among equal distances.
-  // Exactly the minimum of box_distance over every obstacle, found through a spatial grid of the
+  // Exactly the minimum of obstacle_distance over every obstacle, found through a spatial grid of the
   // static ones (pruned by bounding-box lower bounds) plus every mover.
   double clearance(const OrientedBox& footprint, int* nearest = nullptr) const;
+  // Distance from `footprint` to obstacle i at its current place (box_distance for a box, the
+  // nearest of its pieces for another shape), m: the quantity clearance() minimises.
+  double obstacle_distance(int i, const OrientedBox& footprint) const;
   // Indices (ascending) of the obstacles whose axis-aligned bounding box comes within `r` of `p`
   // at their current place: a superset of those whose centre is within r.
   void obstacles_near(Vec2 p, double r, std::vector<int>& out) const;
