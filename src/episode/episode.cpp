@@ -13,6 +13,7 @@
 
 #include "occnav/planning/episode_observation.hpp"
 #include "occnav/planners/registry.hpp"
+#include "occnav/scenario/path_frame.hpp"
 #include "occnav/sim/perception.hpp"
 #include "occnav/sim/vehicle.hpp"
 #include "occnav/sim/world.hpp"
@@ -41,7 +42,13 @@ struct EpisodeState {
 
 struct EpisodeSim::Impl {
   Impl(const Scenario& sc, std::uint64_t seed_, const EpisodeOptions& opt)
-      : scenario(sc), options(opt), seed(seed_), world(sc), vehicle(sc.robot), perception(sc.sensor, world) {}
+      : scenario(sc),
+        options(opt),
+        seed(seed_),
+        world(sc),
+        vehicle(sc.robot),
+        perception(sc.sensor, world),
+        path_frame(sc.reference_path) {}
 
   const Scenario& scenario;
   EpisodeOptions options;
@@ -53,6 +60,7 @@ struct EpisodeSim::Impl {
   World world;
   AckermannVehicle vehicle;
   Perception perception;
+  PathFrame path_frame;  // the reference path with rounded corners: the lateral metrics' frame
   int n_obstacles = 0;
   EpisodeState st;
   std::vector<char> hidden_at_start;
@@ -74,10 +82,11 @@ struct EpisodeSim::Impl {
     row.v = vs.v;
     row.omega = vs.omega;
     row.steer = vs.steer;
-    // Velocity in the frame of the reference path at the robot's projection (docs/DESIGN.md §4).
-    const PathProjection proj = project_on_path(scenario.reference_path, vs.pose.p);
-    row.v_lon = dot(vs.velocity, proj.tangent);
-    row.v_lat = dot(vs.velocity, perp(proj.tangent));
+    // Velocity in the frame of the reference path at the robot's projection, corners rounded
+    // (path_frame.hpp; docs/DESIGN.md §4).
+    const Vec2 tangent = path_frame.tangent(vs.pose.p);
+    row.v_lon = dot(vs.velocity, tangent);
+    row.v_lat = dot(vs.velocity, perp(tangent));
     // Lateral acceleration: v_lat differentiated at the control rate.
     row.a_lat = on_control_step ? (row.v_lat - st.prev_v_lat) / control_dt : 0.0;
     if (on_control_step) st.prev_v_lat = row.v_lat;

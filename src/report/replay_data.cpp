@@ -8,6 +8,7 @@
 #include "occnav/render/renderer.hpp"
 #include "occnav/report/html_report.hpp"
 #include "occnav/scenario/loader.hpp"
+#include "occnav/scenario/path_frame.hpp"
 
 namespace occnav {
 
@@ -112,6 +113,7 @@ json replay_data(const ReplayEpisode& e) {
   for (const auto& o : s.obstacles) names.push_back(o.name);
   json steps = json::array();
   RenderOptions defaults;
+  const PathFrame frame(s.reference_path);  // the lateral metrics' frame, for the viewer's arrow
   for (const RecordedStep& st : e.record.steps) {
     json obstacles = json::array();
     for (const RecordedObstacle& o : st.obstacles)
@@ -147,7 +149,7 @@ json replay_data(const ReplayEpisode& e) {
                {"gp", guidance},
                {"status", to_string(p.status)}};
     if (is_finite(p.guidance_point)) js["gt"] = xy(p.guidance_point);
-    if (s.reference_path.size() >= 2) js["tan"] = xy(project_on_path(s.reference_path, st.pose.p).tangent);
+    if (s.reference_path.size() >= 2) js["tan"] = xy(frame.tangent(st.pose.p));
     steps.push_back(std::move(js));
   }
   json trace = {{"t", json::array()}, {"x", json::array()}, {"y", json::array()}, {"v", json::array()}, {"v_lat", json::array()}};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "occnav/render/renderer.hpp"
+#include "occnav/scenario/path_frame.hpp"
 
 namespace occnav {
 
@@ -53,7 +54,7 @@ View make_view(const SnapshotScene& scene, const RenderOptions& o) {
   // Follow the robot, looking ahead along the reference path.
   Vec2 ahead{std::cos(scene.step.pose.theta), std::sin(scene.step.pose.theta)};
   if (scene.scenario.reference_path.size() >= 2)
-    ahead = project_on_path(scene.scenario.reference_path, scene.step.pose.p).tangent;
+    ahead = PathFrame(scene.scenario.reference_path).tangent(scene.step.pose.p);
   v.center = scene.step.pose.p + ahead * (o.follow_ahead * o.follow_extent);
   v.scale = std::min(o.width, o.height) / o.follow_extent;
   return v;
