@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "occnav/planners/presets.hpp"
 #include "occnav/planners/registry.hpp"
 
 namespace occnav::cli {
@@ -65,6 +66,14 @@ int list_planners(bool as_json) {
       if (!d.unit.empty()) std::cout << " " << d.unit;
       std::cout << "  (" << kind_name(d.kind) << " in " << range_text(d) << ")  " << d.doc << "\n";
     }
+    std::cout << "\n";
+  }
+  // Presets: run as PLANNER@PRESET (text listing only; --json keeps the planners' list as it was).
+  for (const PlannerPreset& preset : planner_presets()) {
+    std::cout << "preset " << preset.name << " — " << preset.description << "\n  for:";
+    for (const auto& p : preset.planners) std::cout << " " << p << kPresetSeparator << preset.name;
+    std::cout << "\n";
+    for (const auto& [key, text] : preset.values) std::cout << "    planner." << key << " = " << text << "\n";
     std::cout << "\n";
   }
   return 0;

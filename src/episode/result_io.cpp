@@ -168,9 +168,8 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
     for (const auto& o : list)
       if (r.params.has(o.key)) from_scenario[o.key] = param_value(o.value);
   }
-  std::string paper_name;
-  for (const auto& info : planner_registry())
-    if (info.name == r.planner) paper_name = info.paper_name;
+  const PlannerInfo* info = lookup_planner(r.planner);
+  const std::string paper_name = info != nullptr ? info->paper_name : "";
 
   json events = json::array();
   for (const auto& e : r.record.events) {

@@ -5,6 +5,7 @@
 
 #include "occnav/planners/cmpc.hpp"
 #include "occnav/planners/control_tree.hpp"
+#include "occnav/planners/presets.hpp"
 #include "occnav/planners/tracker.hpp"
 
 namespace occnav {
@@ -14,7 +15,34 @@ namespace {
 struct Registry {
   std::deque<PlannerInfo> entries;
   std::size_t builtin = 0;  // the first `builtin` entries are the library's own
+  // PLANNER@PRESET for every preset and the built-in planners it applies to (presets.hpp); found
+  // by name, not listed by planner_registry().
+  std::deque<PlannerInfo> variants;
 };
+
+// The built-in planner `base` with preset `preset`'s values as its defaults.
+PlannerInfo preset_variant(const PlannerInfo& base, const PlannerPreset& preset) {
+  PlannerInfo v;
+  v.name = base.name + kPresetSeparator + preset.name;
+  v.paper_name = base.paper_name + " (" + preset.name + ")";
+  v.description = base.description + "; preset " + preset.name + ": " + preset.description;
+  v.declare = [base_declare = base.declare, values = preset.values, name = v.name] {
+    std::vector<ParamDecl> decls = base_declare();
+    ParamSet set(decls);  // parses and range-checks the preset's texts as `--set` would
+    for (const auto& [key, text] : values) {
+      SourceLocation where;
+      where.file = "preset";
+      where.key_path = name + "." + key;
+      set.set_from_text(key, text, where);
+    }
+    for (const auto& [key, value] : set.values())
+      for (ParamDecl& d : decls)
+        if (d.key == key) d.default_value = value;
+    return decls;
+  };
+  v.make = base.make;
+  return v;
+}
 
 Registry& registry_storage() {
   // Fixed order: the paper's Table I order, then the sanity baseline; external planners follow.
@@ -27,6 +55,10 @@ Registry& registry_storage() {
     r.entries.push_back(cmpc_info());
     r.entries.push_back(tracker_info());
     r.builtin = r.entries.size();
+    for (const PlannerPreset& preset : planner_presets())
+      for (const std::string& name : preset.planners)
+        for (const PlannerInfo& base : r.entries)
+          if (base.name == name) r.variants.push_back(preset_variant(base, preset));
     return r;
   }();
   return registry;
@@ -62,13 +94,26 @@ void register_external_planner(PlannerInfo info) {
   r.entries.push_back(std::move(info));
 }
 
+const PlannerInfo* lookup_planner(const std::string& name) {
+  for (const auto& p : planner_registry())
+    if (p.name == name) return &p;
+  for (const auto& p : registry_storage().variants)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 const PlannerInfo& find_planner(const std::string& name) {
   std::string known;
   for (const auto& p : planner_registry()) {
     if (p.name == name) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }
-  throw InputError("unknown planner '" + name + "' (registered: " + known + ")");
+  std::string variants;
+  for (const auto& p : registry_storage().variants) {
+    if (p.name == name) return p;
+    variants += (variants.empty() ? "" : ", ") + p.name;
+  }
+  throw InputError("unknown planner '" + name + "' (registered: " + known + "; presets: " + variants + ")");
 }
 
 std::vector<ParamLayer> scenario_param_layers(const Scenario& scenario, const std::string& name) {

@@ -219,11 +219,24 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   struct Part {
     std::string name, file;
     TableLayout layout;
+    std::string title;                    // the REPORT.md heading
     std::vector<ReportSection> sections;  // per family
+    bool in_quick = true;                 // run by --quick too
+    bool skipped = false;                 // not run this time (--quick)
   };
-  std::vector<Part> parts = {{"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, {}},
-                             {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, {}}};
+  std::vector<Part> parts = {
+      {"table1", dir + "/paper-table1.yaml", TableLayout::kComparison, "Table I — comparison of approaches", {}},
+      {"table2", dir + "/paper-table2.yaml", TableLayout::kAblation, "Table II — consensus segment length", {}},
+      {"table1-literal", dir + "/paper-literal.yaml", TableLayout::kComparison,
+       "Table I with the paper's printed solver settings (`PLANNER@paper-literal`)", {}, false}};
   for (auto& part : parts) {
+    if (o.quick && !part.in_quick) {
+      // Without a feasibility test the printed settings run every solve to the iteration limit
+      // (≈ 20 s of CPU per episode): the full run only.
+      part.skipped = true;
+      log(part.file + ": not run with --quick");
+      continue;
+    }
     Suite suite = load_suite_file(part.file);
     for (const auto& m : drop_unregistered_planners(suite)) {
       if (std::find(res.missing_planners.begin(), res.missing_planners.end(), m) == res.missing_planners.end())
@@ -297,16 +310,25 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
 
   for (const auto& part : parts) {
     const bool t1 = part.layout == TableLayout::kComparison;
-    r += t1 ? "## Table I — comparison of approaches\n\n" : "## Table II — consensus segment length\n\n";
-    r += "The paper's numbers (its Table " + std::string(t1 ? "I" : "II") + "):\n\n" + paper_table_md(part.layout) + "\n";
+    const bool literal = part.name == "table1-literal";
+    r += "## " + part.title + "\n\n";
+    if (literal)
+      r += "The CMPC family with every solver value and rule as printed (all penalties 1, fixed rho_cons, the "
+           "printed stopping rule alone, so no feasibility test before a plan is executed, eq. risk_radius at every "
+           "step, no recovery bound; `include/occnav/planners/presets.hpp` lists what is kept and why), on the "
+           "scenes of Table I; the control-tree baseline as in Table I. Compare with Table I above for what "
+           "occnav's defaults change.\n\n";
+    else
+      r += "The paper's numbers (its Table " + std::string(t1 ? "I" : "II") + "):\n\n" + paper_table_md(part.layout) + "\n";
     for (const ReportSection& sec : part.sections) {
       r += "Ours, on " + sec.scope + " (`" + part.name + "-" + sec.family + ".{md,csv,tex,json}`):\n\n" +
            format_table(sec.table, TableFormat::kMarkdown) + "\n" + sec.goal_reached + "\n\n" +
            (sec.encounters.empty() ? "" : sec.encounters + "\n\n");
-      res.summary_text += (t1 ? "Table I" : "Table II") + std::string(" — ") + sec.scope + "\n" +
+      res.summary_text += (literal ? "Table I (paper-literal)" : t1 ? "Table I" : "Table II") + std::string(" — ") + sec.scope + "\n" +
                           format_table(sec.table, TableFormat::kMarkdown) + "\n";
     }
-    if (part.sections.empty()) r += "Not run: no registered planner.\n\n";
+    if (part.skipped) r += "Not run with `--quick` (its solves run to the iteration limit); `occnav reproduce` runs it.\n\n";
+    else if (part.sections.empty()) r += "Not run: no registered planner.\n\n";
   }
 
   r += "## The paper's claims, checked against our run\n\n";

@@ -10,6 +10,7 @@
 
 #include "occnav/core/error.hpp"
 #include "occnav/core/format.hpp"
+#include "occnav/planners/presets.hpp"
 #include "occnav/planners/registry.hpp"
 
 namespace occnav {
@@ -21,9 +22,8 @@ std::string g6(double v) { return format_general(v, 6, NonFinite::empty); }
 std::string pct(double v) { return format_percent(v, 0); }
 
 std::string paper_name_of(const std::string& planner) {
-  for (const auto& info : planner_registry())
-    if (info.name == planner) return info.paper_name.empty() ? planner : info.paper_name;
-  return planner;
+  const PlannerInfo* info = lookup_planner(planner);
+  return info == nullptr || info->paper_name.empty() ? planner : info->paper_name;
 }
 
 // Variant text "k=v,k2=v2" from the grid JSON.
@@ -110,7 +110,9 @@ nlohmann::ordered_json interval_json(const Interval& iv) {
 
 }  // namespace
 
-int planner_table_rank(const std::string& planner) {
+int planner_table_rank(const std::string& name) {
+  // PLANNER@PRESET sits with its planner.
+  const std::string planner = name.substr(0, name.find(kPresetSeparator));
   static const char* const kPaperOrder[] = {"control-tree", "mpc-best", "mpc-worst", "cmpc0", "cmpc"};
   for (int i = 0; i < 5; ++i)
     if (planner == kPaperOrder[i]) return i;

@@ -15,15 +15,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// The newest file in `dir` whose name starts with `prefix` and ends in ".db" ("" when none).
+// The newest of `dir`/PREFIX.db and PREFIX-quick.db ("" when neither exists); other databases
+// beside them (e.g. table1-literal.db) are not this part's.
 std::string newest_db(const fs::path& dir, const std::string& prefix) {
   std::string best;
   fs::file_time_type best_time{};
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return best;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.path().extension() != ".db" || name.rfind(prefix, 0) != 0) continue;
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() != ".db" || (stem != prefix && stem != prefix + "-quick")) continue;
     const auto t = fs::last_write_time(e.path(), ec);
     if (best.empty() || t > best_time) best = e.path().string(), best_time = t;
   }

@@ -173,8 +173,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
       std::vector<ParamSet> declared;
       if (planner == "*") {
         for (const auto& name : suite.planners)
-          for (const auto& info : planner_registry())
-            if (info.name == name) declared.emplace_back(info.declare());
+          if (const PlannerInfo* info = lookup_planner(name)) declared.emplace_back(info->declare());
       } else {
         if (std::find(suite.planners.begin(), suite.planners.end(), planner) == suite.planners.end()) {
           std::string listed;
@@ -182,8 +181,7 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
           params.fail("planner_params names planner '" + planner + "', which is not one of the suite's planners (" +
                       listed + ") nor \"*\"");
         }
-        for (const auto& info : planner_registry())
-          if (info.name == planner) declared.emplace_back(info.declare());
+        if (const PlannerInfo* info = lookup_planner(planner)) declared.emplace_back(info->declare());
       }
       std::vector<SuiteParam> kv;
       for (const auto& [key, val] : params.entries()) {
@@ -365,9 +363,7 @@ std::vector<SweepCase> expand_suite(const Suite& suite, const std::function<bool
 std::vector<std::string> drop_unregistered_planners(Suite& suite) {
   std::vector<std::string> removed, kept;
   for (const auto& p : suite.planners) {
-    bool known = false;
-    for (const auto& info : planner_registry()) known = known || info.name == p;
-    (known ? kept : removed).push_back(p);
+    (lookup_planner(p) != nullptr ? kept : removed).push_back(p);
   }
   suite.planners = kept;
   return removed;

@@ -30,8 +30,11 @@ const std::deque<PlannerInfo>& planner_registry();
 void register_external_planner(PlannerInfo info);
 // True for a planner registered by register_external_planner.
 bool is_external_planner(const std::string& name);
-// Looks a planner up by name; throws InputError listing the known names if absent.
+// Looks a planner up by name: a registered one, or PLANNER@PRESET (presets.hpp); throws
+// InputError listing the known names if absent.
 const PlannerInfo& find_planner(const std::string& name);
+// The same, nullptr when absent.
+const PlannerInfo* lookup_planner(const std::string& name);
 // The override layers a scenario's `planners:` section gives planner `name`, in order: its "*"
 // entry (keys the planner lacks are skipped), then the planner's own entry.
 std::vector<ParamLayer> scenario_param_layers(const Scenario& scenario, const std::string& name);
