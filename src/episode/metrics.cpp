@@ -80,6 +80,18 @@ EpisodeMetrics compute_metrics(const EpisodeRecord& record, const Scenario& scen
   if (seen_n > 0) m.seen_distance_mean = seen_sum / seen_n;
   if (trace.empty()) return m;
 
+  // Collisions during a failed solve: the control step in force at the contact's time.
+  for (const auto& e : record.events) {
+    if (e.kind != EventKind::kCollision) continue;
+    const TraceRow* in_force = nullptr;
+    for (const auto& r : trace) {
+      if (r.t > e.t) break;
+      if (r.planned) in_force = &r;
+    }
+    if (in_force != nullptr && (in_force->fallback || in_force->status == PlanStatus::kMaxIterations))
+      m.collision_failed_solve = true;
+  }
+
   // Lateral motion over every row (the final state included): range, population std, peak |a|.
   double v_lat_min = trace.front().v_lat, v_lat_max = trace.front().v_lat;
   double sum = 0.0;
@@ -171,6 +183,7 @@ std::vector<std::pair<std::string, double>> EpisodeMetrics::numeric() const {
       {"seen_distance_mean", seen_distance_mean},
       {"start_distance_mean", start_distance_mean},
       {"peak_lat_acc_body", peak_lat_acc_body},
+      {"collision_failed_solve", collision_failed_solve ? 1.0 : 0.0},
   };
 }
 

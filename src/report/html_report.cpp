@@ -324,6 +324,7 @@ std::string report_page(const ReportInput& in) {
            " Means ± half-width of the 95% Student-t interval [bounds]; collisions as episodes with a collision / "
            "episodes (rate, Wilson 95% interval). The paper's numbers come from its single Gazebo scenario.</p>\n";
       if (!sec.encounters.empty()) h += "<p class=\"meta\">" + md_inline(sec.encounters) + "</p>\n";
+      if (!sec.collision_causes.empty()) h += "<p class=\"meta\">" + md_inline(sec.collision_causes) + "</p>\n";
     }
   }
   h += "<h2 id=\"claims\">The paper's claims, checked against our run</h2>\n";

@@ -90,6 +90,7 @@ std::vector<ReportSection> summarize_part(const std::string& part, TableLayout l
       ++it->second.second;
     }
     sec.encounters = encounter_line(sec.rows);
+    sec.collision_causes = collision_cause_line(sec.rows);
     std::string line = "Goal reached (episodes): ";
     for (std::size_t i = 0; i < reached.size(); ++i)
       line += (i ? ", " : "") + reached[i].first + " " + std::to_string(reached[i].second.first) + "/" +
@@ -131,6 +132,34 @@ std::string encounter_line(const std::vector<EpisodeRow>& rows) {
     if (a.seen_n > 0) std::snprintf(buf, sizeof buf, "; seen at %.1f m", a.seen_sum / a.seen_n), cell += buf;
     if (a.start_n > 0) std::snprintf(buf, sizeof buf, "; started at %.1f m", a.start_sum / a.start_n), cell += buf;
     line += (i ? ", " : "") + cell + ")";
+  }
+  return line + ".";
+}
+
+std::string collision_cause_line(const std::vector<EpisodeRow>& rows) {
+  struct Acc {
+    std::string key;
+    int collided = 0, mover = 0, fixed = 0, failed_solve = 0;
+  };
+  std::vector<Acc> acc;
+  for (const auto& r : rows) {
+    if (r.status != "ok" || !(r.metric("collision") > 0.5)) continue;
+    const std::string key = variant_label(r);
+    auto it = std::find_if(acc.begin(), acc.end(), [&](const Acc& a) { return a.key == key; });
+    if (it == acc.end()) it = acc.insert(acc.end(), Acc{key});
+    ++it->collided;
+    it->mover += r.metric("collision_mover") > 0.5 ? 1 : 0;
+    it->fixed += r.metric("collision_static") > 0.5 ? 1 : 0;
+    it->failed_solve += r.metric("collision_failed_solve") > 0.5 ? 1 : 0;
+  }
+  if (acc.empty()) return "";
+  std::string line = "Collisions by cause (episodes with a contact: with a mover / with a static obstacle / while "
+                     "the command came from a failed solve, i.e. a fallback or an unconverged plan; an episode may "
+                     "count in several): ";
+  for (std::size_t i = 0; i < acc.size(); ++i) {
+    const Acc& a = acc[i];
+    line += (i ? ", " : "") + a.key + " " + std::to_string(a.collided) + " (" + std::to_string(a.mover) + " / " +
+            std::to_string(a.fixed) + " / " + std::to_string(a.failed_solve) + ")";
   }
   return line + ".";
 }

@@ -323,7 +323,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     for (const ReportSection& sec : part.sections) {
       r += "Ours, on " + sec.scope + " (`" + part.name + "-" + sec.family + ".{md,csv,tex,json}`):\n\n" +
            format_table(sec.table, TableFormat::kMarkdown) + "\n" + sec.goal_reached + "\n\n" +
-           (sec.encounters.empty() ? "" : sec.encounters + "\n\n");
+           (sec.encounters.empty() ? "" : sec.encounters + "\n\n") +
+           (sec.collision_causes.empty() ? "" : sec.collision_causes + "\n\n");
       res.summary_text += (literal ? "Table I (paper-literal)" : t1 ? "Table I" : "Table II") + std::string(" — ") + sec.scope + "\n" +
                           format_table(sec.table, TableFormat::kMarkdown) + "\n";
     }

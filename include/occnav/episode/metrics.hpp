@@ -32,6 +32,9 @@ struct EpisodeMetrics {
   int fallback_count = 0;             // steps that used the fallback
   bool collision_mover = false;       // contact with an obstacle that has a motion (a mover)
   bool collision_static = false;      // contact with a static obstacle
+  // A contact began while the command in force came from a failed solve: the last plan() at or
+  // before it fell back (braking) or returned an unconverged plan (status max_iterations).
+  bool collision_failed_solve = false;
   bool stalled = false;               // ended by the stall rule (stood still for the stall time)
   double stall_clearance = -1.0;      // footprint clearance when the stall rule fired, m; -1 without
   int steps = 0;                      // control steps

@@ -11,7 +11,8 @@ namespace occnav {
 
 enum class PlanStatus {
   kConverged,      // the optimiser met its termination criteria
-  kMaxIterations,  // stopped at the iteration limit, constraints satisfied: plan used as is
+  kMaxIterations,  // stopped at the iteration limit, plan used as is (the CMPC family: only within
+                   // feasibility_tol; control-tree under its original failure rule: regardless)
   kFallback,       // failed (NaN, or no convergence with constraints violated): safe fallback used
   kOpenLoop,       // no optimiser (e.g. the tracker)
 };

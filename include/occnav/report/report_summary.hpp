@@ -37,11 +37,17 @@ struct ReportSection {
   // ahead of the robot, of all movers in the episodes, and the mean distances at first sight and
   // at the start: "Movers met: `cmpc` 12/120 (10%; seen at 3.1 m, started at 1.8 m), ...".
   std::string encounters;
+  // Per planner, the episodes with a contact, split by cause: "Collisions by cause ...:
+  // `control-tree` 17 (10 / 9 / 6), ..." ("" when nothing collided).
+  std::string collision_causes;
   std::vector<EpisodeRow> rows;  // the family's episodes
 };
 
 // The encounters line of ReportSection::encounters for `rows` ("" when no episode has a mover).
 std::string encounter_line(const std::vector<EpisodeRow>& rows);
+
+// The collision_causes line of ReportSection for `rows` ("" when no episode has a contact).
+std::string collision_cause_line(const std::vector<EpisodeRow>& rows);
 
 // "N generated `F` scenes" for a generated family, "the scenario `F`" otherwise.
 std::string family_scope(const std::string& family, std::size_t scenes);

@@ -119,6 +119,32 @@ TEST(Metrics, EventsGiveCollisionSuccessAndTimeToGoal) {
   EXPECT_DOUBLE_EQ(m.min_clearance, 0.0);  // a contact is clearance 0
 }
 
+TEST(Metrics, CollisionDuringAFailedSolveIsTheControlStepInForce) {
+  // Control steps at 0, 0.1, 0.2 s (the middle one a fallback), an unplanned final row at 0.25 s.
+  const auto trace = [] {
+    std::vector<TraceRow> t = {row(0.0, 0, 0), row(0.1, 0, 0), row(0.2, 0, 0), row(0.25, 0, 0)};
+    t[0].status = PlanStatus::kConverged;
+    t[1].status = PlanStatus::kFallback;
+    t[1].fallback = true;
+    t[2].status = PlanStatus::kConverged;
+    t[3].planned = false;
+    return t;
+  };
+  EpisodeRecord rec;
+  rec.trace = trace();
+  // A contact at 0.15 s: the fallback of 0.1 s is in force.
+  rec.events = {{0.15, EventKind::kCollision, 0, ""}};
+  EXPECT_TRUE(compute_metrics(rec, two_obstacles()).collision_failed_solve);
+  // At 0.05 s and 0.22 s the converged plans of 0 s and 0.2 s are (the final row plans nothing).
+  rec.events = {{0.05, EventKind::kCollision, 0, ""}, {0.22, EventKind::kCollision, 1, ""}};
+  EXPECT_FALSE(compute_metrics(rec, two_obstacles()).collision_failed_solve);
+  // An unconverged plan executed as is counts too; an open-loop one (the tracker) does not.
+  rec.trace[2].status = PlanStatus::kMaxIterations;
+  EXPECT_TRUE(compute_metrics(rec, two_obstacles()).collision_failed_solve);
+  rec.trace[2].status = PlanStatus::kOpenLoop;
+  EXPECT_FALSE(compute_metrics(rec, two_obstacles()).collision_failed_solve);
+}
+
 TEST(Metrics, MinClearanceIsSmallestRowClearance) {
   EpisodeRecord rec;
   rec.trace = {row(0.0, 0, 0), row(0.1, 0, 0), row(0.2, 0, 0)};
@@ -140,7 +166,7 @@ TEST(Metrics, NumericKeysInFixedOrder) {
       "plan_ms_p99", "plan_ms_max", "success", "goal_reached", "time_to_goal", "min_clearance", "path_length", "mean_speed",
       "duration", "iterations_mean", "converged_fraction", "fallback_count", "steps",
       "collision_mover", "collision_static", "stalled", "stall_clearance", "movers", "movers_started",
-      "movers_met", "seen_distance_mean", "start_distance_mean", "peak_lat_acc_body"};
+      "movers_met", "seen_distance_mean", "start_distance_mean", "peak_lat_acc_body", "collision_failed_solve"};
   EpisodeMetrics m;
   m.collision = true;
   m.steps = 12;
