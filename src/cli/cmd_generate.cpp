@@ -54,8 +54,8 @@ int generate(const GenerateArgs& a) {
 Command make_generate_command() {
   return {"generate", [](CLI::App& app) -> std::function<int()> {
             auto a = std::make_shared<GenerateArgs>();
-            CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing, robust)");
-            sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere), crossing (the paper's kind) or robust (varied kinds)");
+            CLI::App* sub = app.add_subcommand("generate", "Write a generated scenario file (families: corridor, crossing, robust, dense)");
+            sub->add_option("--family", a->family, "Scene family: corridor (blocks anywhere), crossing (the paper's kind), robust (varied kinds) or dense (rows of blocks by a lane, Fig. 3)");
             sub->add_option("--seed", a->seed, "Generator seed")
                 ->check(seed_validator());
             sub->add_option("--param", a->params,
@@ -64,7 +64,11 @@ Command make_generate_command() {
                             "length, width, pairs, alternate, offset_min, offset_max, behind_min, behind_max, "
                             "spacing_min, speed_min, speed_max, trigger, block, clearance, open_width, open_margin, density, "
                             "gap, start_clear, "
-                            "goal_clear, time_limit");
+                            "goal_clear, time_limit. dense: field_start, field_length, goal_clear, lane_min, lane_max, "
+                            "row_jitter, row_gap_min, row_gap_max, row_missing, outer_rows, outer_offset, walls, wall_gap, "
+                            "wall_thickness, pairs, "
+                            "offset_min, offset_max, behind_min, behind_max, spacing_min, speed_min, speed_max, trigger, "
+                            "stop_gap, block, gap, time_limit");
             sub->add_option("--out", a->out, "Scenario file to write ('-' for stdout)")->required();
             sub->add_flag("--force", a->force, "Replace an existing file");
             return [a] { return generate(*a); };

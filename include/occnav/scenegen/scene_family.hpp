@@ -5,6 +5,8 @@
 //             (crossing_generator.hpp)
 //   robust    varied scenes of many kinds (bends, turns, gaps, parking, clutter, hairpins ...),
 //             robots, sensors, rates and frames (robust_generator.hpp)
+//   dense     the paper's obstacle-dense kind (Fig. 3): rows of blocks on both sides of a lane,
+//             occluders jutting into it hiding movers that cross it (dense_generator.hpp)
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 
 #include "occnav/scenario/scenario.hpp"
 #include "occnav/scenegen/crossing_generator.hpp"
+#include "occnav/scenegen/dense_generator.hpp"
 #include "occnav/scenegen/generator.hpp"
 #include "occnav/scenegen/robust_generator.hpp"
 
@@ -38,6 +41,7 @@ class SceneFamily {
   CorridorParams corridor_;
   CrossingParams crossing_;
   RobustParams robust_;
+  DenseParams dense_;
 };
 
 }  // namespace occnav
