@@ -68,8 +68,10 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
       {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
-      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reachable", "paper"},
-       "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); paper: eq. (risk_radius) at every step"},
+      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reaction", "reachable", "paper"},
+       "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); reaction: the same, "
+       "growing at most for T_r = control period + v_ref/max_decel (passive safety under replanning); paper: eq. "
+       "(risk_radius) at every step"},
       {"risk_v_floor", K::kNumber, -1.0, "m/s", -1.0, 20.0, {},
        "speed used in eq. (risk_radius) below it (at rest it would divide by ~0); -1: risk_v_floor_ratio·v_ref"},
       {"risk_v_floor_ratio", K::kNumber, 0.55, "", 0.01, 10.0, {}, "speed floor as a fraction of v_ref (0.55·1.8 ≈ 1 m/s)"},
@@ -118,7 +120,8 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.regions = p.integer("occluded_regions");
   risk_params_.circles_per_line = p.integer("risk_circles_per_line");
   risk_params_.d_risk = p.number("risk_spacing");
-  risk_params_.reachable = p.choice("risk_model") == "reachable";
+  risk_params_.reachable = p.choice("risk_model") != "paper";
+  risk_reaction_ = p.choice("risk_model") == "reaction";
   risk_v_floor_ = p.number("risk_v_floor");
   risk_v_floor_ratio_ = p.number("risk_v_floor_ratio");
   risk_r_max_ = p.number("risk_r_max");
@@ -215,6 +218,9 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const double v_ref = problem_.v_ref;
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
   risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
+  // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
+  // brake to a stop from the reference speed.
+  risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
   // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.
   const double vobs_scale = relax_vobs_scale();
   if (relax_level_ > 0) problem_.v_ref *= 0.5;

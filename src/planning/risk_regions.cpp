@@ -45,6 +45,14 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
           r = params.r_max;
           rc.capped = true;
         }
+        // Reaction bound: an obstacle that emerged more than T_r before step k was seen in time.
+        if (params.reachable && params.reaction_time > 0.0 && v_obs_max > 0.0) {
+          const double r_react = r_obs + v_obs_max * params.reaction_time;
+          if (r > r_react) {
+            r = r_react;
+            rc.reaction_bounded = true;
+          }
+        }
         // Containment rule: keep the robot's bounding radius + clearance free at k = 0.
         const double r_allowed = dist - keep_clear;
         if (r > r_allowed) {

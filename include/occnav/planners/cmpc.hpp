@@ -79,6 +79,7 @@ class CmpcPlanner final : public Planner {
   RiskRegionParams risk_params_;
   double risk_v_floor_ = -1.0, risk_v_floor_ratio_ = 0.55;  // see cmpc_family_params
   double risk_r_max_ = -1.0, risk_r_max_time_ = 1.65;
+  bool risk_reaction_ = false;  // risk_model = reaction
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;
   int relax_after_ = 5, relax_levels_ = 3;

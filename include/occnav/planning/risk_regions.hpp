@@ -8,7 +8,7 @@
 //   radius  r = ‖c − p‖ / (max(v, v_floor) + σ) · v_obs,max + r_obs              eq. (risk_radius)
 //
 // with φ_j the body-frame tangent angle (the paper's (1, m_j)/√(1 + m_j²), see occlusion.hpp) and
-// R the rotation by the robot heading. Four departures from the printed equations, on purpose:
+// R the rotation by the robot heading. Five departures from the printed equations, on purpose:
 //
 //   * Speed floor. Eq. (risk_radius) divides by the robot speed v; at rest the radius is
 //     ‖c − p‖/σ·v_obs,max ≈ 10⁴·‖c − p‖ m. We use max(v, v_floor) in place of v (default
@@ -18,6 +18,9 @@
 //     cannot cover the whole scene.
 //   * Reachable sets (RiskRegionParams::reachable, on by default): the radius grows along the
 //     horizon, r(t_k) = min(r, r_obs + v_obs,max·t_k), instead of being r at every step.
+//   * Reaction bound (RiskRegionParams::reaction_time > 0, with reachable sets): the radius stops
+//     growing at r_obs + v_obs,max·T_r, where an obstacle seen T_r ago could have stopped the
+//     robot (see the parameter).
 //   * Containment rule. A circle that already contains the robot makes its branch infeasible at
 //     k = 0, where the state is fixed. The caller's constraint is ‖s(k) − c‖ ≥ r + r_robot +
 //     margin; so each radius is shrunk to r ≤ ‖c − p‖ − (r_robot + containment_clearance), with
@@ -61,6 +64,16 @@ struct RiskRegionParams {
   // arrival-time circle r of eq. (risk_radius). Near the robot the first steps are free, so a robot
   // standing beside an occluder can still move (measured: see README, risk-region deviations).
   bool reachable = true;
+  // Reaction bound (ours; ≤ 0: off, the reachable sets above). With a reaction time T_r > 0 (and
+  // reachable sets on) the radius stops growing at r_obs + v_obs,max·T_r: a hidden obstacle that
+  // left the shadow more than T_r before step k was in view early enough for the replanning robot
+  // to see it and brake to a stop (T_r = one control period + v_ref / max_decel, set by the
+  // caller), after which the visible-obstacle constraint (eq. Gobs) keeps it clear; so at step k
+  // only an obstacle that emerged within the last T_r can be where the robot is, at most
+  // v_obs,max·T_r outside the shadow. This is passive safety under replanning (the robot is
+  // stopped, or clear, when a hidden obstacle can reach it), weaker than the paper's circle, which
+  // needs no reaction at all. See README, obstacle-dense scenes.
+  double reaction_time = 0.0;
 };
 
 // One risk circle.
@@ -72,6 +85,7 @@ struct RiskCircle {
   int index = 0;            // i in eq. (centers), 0 … N_risk − 1
   double paper_radius = 0;  // eq. (risk_radius) with the speed floor, before cap and containment, m
   double r_start = 0;       // radius at t = 0 (reachable sets: min(r_obs, circle.r)), m
+  bool reaction_bounded = false;  // the reaction bound lowered circle.r
   double growth = 0;        // radius growth, m/s (reachable sets: v_obs,max; 0: fixed radius)
   bool capped = false;      // the cap r_max was applied
   bool shrunk = false;      // the containment rule reduced the radius

@@ -102,5 +102,38 @@ TEST(ReachableRisk, CirclesGrowFromTheOccluderRadiusAtVObs) {
   }
 }
 
+TEST(ReachableRisk, ReactionBoundStopsTheGrowthAtROccPlusVObsTimesTr) {
+  // As above: robot at rest at the origin, occluder circle (5, 0), r = 1. Tangent length
+  // √(25 − 1) = 4.899; eq. (risk_radius) with the 1 m/s floor at v_obs 1 m/s: 4.899 + 1 = 5.9 for
+  // i = 0, capped at 3. With T_r = 0.55 s the radius stops at 1 + 1·0.55 = 1.55 m.
+  RobotSpec robot;
+  Observation obs;
+  obs.robot = &robot;
+  obs.v = 0.0;
+  const double side = std::sqrt(2.0);
+  obs.obstacles.push_back(box_obstacle(0, {5.0, 0.0}, {side, side}, 0.0));
+  RiskRegionParams p;
+  p.v_floor = 1.0;
+  p.r_max = 3.0;
+  p.reaction_time = 0.55;
+  const auto circles = compute_risk_regions(obs, 1.0, p);
+  ASSERT_EQ(circles.size(), 4u);
+  for (const RiskCircle& rc : circles) {
+    EXPECT_NEAR(rc.circle.r, 1.55, 1e-12);
+    EXPECT_TRUE(rc.reaction_bounded);
+    EXPECT_NEAR(rc.r_start, 1.0, 1e-12);  // still grows from r_obs at v_obs,max
+    EXPECT_EQ(rc.growth, 1.0);
+  }
+  // A bound above the capped radius changes nothing; without reachable sets it is not applied.
+  p.reaction_time = 10.0;
+  for (const RiskCircle& rc : compute_risk_regions(obs, 1.0, p)) {
+    EXPECT_NEAR(rc.circle.r, 3.0, 1e-12);
+    EXPECT_FALSE(rc.reaction_bounded);
+  }
+  p.reaction_time = 0.55;
+  p.reachable = false;
+  for (const RiskCircle& rc : compute_risk_regions(obs, 1.0, p)) EXPECT_NEAR(rc.circle.r, 3.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace occnav
