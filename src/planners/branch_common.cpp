@@ -5,6 +5,10 @@
 
 namespace occnav::branch {
 
+namespace {
+constexpr double kApproachFloor = 0.3;  // m/s: the approach keeps moving until the goal is reached
+}  // namespace
+
 ParamDecl horizon_param(const std::string& help) {
   return {"horizon_steps", ParamKind::kInteger, 24.0, "steps", 2, solver::kMaxHorizon, {}, help};
 }
@@ -76,11 +80,38 @@ Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& resu
   return path.back() + last * (remaining / len);
 }
 
+double approach_speed(const Observation& obs, double v_ref, double horizon_time) {
+  const RobotSpec& robot = *obs.robot;
+  // Braking at half the car's deceleration limit from v to 0 takes v² / (2·a): the speed that
+  // still stops at half the tolerance inside the goal circle.
+  const double dist = distance(obs.pose.p, obs.goal);
+  const double d = std::max(dist - 0.5 * robot.goal_tolerance, 0.0);
+  const double a = 0.5 * robot.max_decel;
+  double v = std::min(v_ref, std::sqrt(2.0 * a * d));
+  // Turning onto the goal: the circle tangent to the heading through the goal has curvature
+  // κ = 2·sin(α)/dist (α the goal's bearing); at lateral acceleration a it allows √(a/κ).
+  double ahead = 1.0;  // cos α
+  if (dist > 1e-9) {
+    const Vec2 to_goal = rotate(obs.goal - obs.pose.p, -obs.pose.theta);
+    const double kappa = 2.0 * std::abs(to_goal.y) / (dist * dist);
+    if (kappa > 1e-9) v = std::min(v, std::sqrt(a / kappa));
+    ahead = to_goal.x / dist;
+  }
+  // A horizon that ends on a goal off the heading: a constant speed reference over a travel
+  // longer than the way to the goal makes the plan loop around it, so the reference is at most
+  // the distance over half the horizon, plus v_ref·cos²α for a goal ahead (no cap straight ahead).
+  if (horizon_time > 0.0) {
+    const double c = std::max(ahead, 0.0);
+    v = std::min(v, std::max(2.0 * dist / horizon_time + v_ref * c * c, kApproachFloor));
+  }
+  return std::min(v, v_ref);
+}
+
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p) {
   const RobotSpec& robot = *obs.robot;
   p.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
   p.u_prev = solver::Input(obs.v, obs.omega);
-  p.v_ref = v_ref_param < 0.0 ? obs.v_ref : v_ref_param;
+  p.v_ref = approach_speed(obs, v_ref_param < 0.0 ? obs.v_ref : v_ref_param, p.horizon * p.dt);
   p.limits.v_min = std::max(0.0, robot.min_speed);
   p.limits.v_max = robot.max_speed;
   p.limits.kappa_max = std::tan(robot.max_steer) / robot.wheelbase;

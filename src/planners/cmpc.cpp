@@ -83,6 +83,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
+      {"remember_obstacles", K::kBool, 0.0, "", 0, 1, {},
+       "remember static obstacles seen in the last memory_time seconds while out of view (default false: the paper's visible-only input; README, Robustness)"},
+      {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
   });
   append(branch::scope_params());  // safety distances and scope
   return d;
@@ -107,6 +110,7 @@ PlannerInfo mpc_worst_info() {
 
 CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
     : Planner(std::move(params)), name_(std::move(name)), shared_(branch::read_shared_options(params_)) {
+  use_obstacle_memory({params_.boolean("remember_obstacles"), params_.number("memory_time"), 30.0});
   const ParamSet& p = params_;
   branch_vobs_ = p.list("branch_vobs");
   if (branch_vobs_.empty() || static_cast<int>(branch_vobs_.size()) > solver::kMaxBranches)
@@ -212,7 +216,8 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const double inflate = robot.bounding_radius() + shared_.safety_margin;
   branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
-  const double v_ref = problem_.v_ref;
+  // (The nominal reference speed, not the goal approach's lower one: approach_speed in branch_common.)
+  const double v_ref = shared_.v_ref_param < 0.0 ? obs.v_ref : shared_.v_ref_param;
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
   risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
   // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.

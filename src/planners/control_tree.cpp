@@ -101,6 +101,9 @@ std::vector<ParamDecl> control_tree_params() {
        "extra distance along the tangent line beyond the closest physically possible hidden-block position"},
       {"hypothesis_inset", K::kNumber, 0.05, "m", 0.0, 5.0, {},
        "hidden-block centre moved this far into the shadow from the tangent line (so it is hidden)"},
+      {"remember_obstacles", K::kBool, 0.0, "", 0, 1, {},
+       "remember static obstacles seen in the last memory_time seconds while out of view (default false: the paper's visible-only input; README, Robustness)"},
+      {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
       {"rehypothesise", K::kBool, 0.0, "", 0, 1, {},
        "after a hypothesis is seen absent, place a new one at the occluder's current shadow edge (original: off, each hidden variable resolves once)"},
   };
@@ -151,6 +154,7 @@ PlannerInfo control_tree_info() {
 
 ControlTreePlanner::ControlTreePlanner(ParamSet params)
     : Planner(std::move(params)), shared_(branch::read_shared_options(params_)) {
+  use_obstacle_memory({params_.boolean("remember_obstacles"), params_.number("memory_time"), 30.0});
   const ParamSet& p = params_;
   trunk_steps_ = std::min(p.integer("trunk_steps"), shared_.horizon);
   max_regions_ = p.integer("occluded_regions");

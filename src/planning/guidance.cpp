@@ -22,6 +22,50 @@ bool segment_meets(Vec2 a, Vec2 b, const Circle& c) {
   return squared_norm(c.c - (a + ab * t)) <= c.r * c.r;
 }
 
+// Arc length of the projection of `p` on the polyline, searched among the segments that overlap
+// the arc-length window [lo, hi] (the whole path when lo > hi).
+double project_in_window(const std::vector<Vec2>& path, Vec2 p, double lo, double hi) {
+  double best_s = 0.0, best_d2 = std::numeric_limits<double>::infinity(), s0 = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Vec2 a = path[k - 1], ab = path[k] - a;
+    const double len = norm(ab);
+    const double s1 = s0 + len;
+    if (lo > hi || (s1 >= lo && s0 <= hi)) {
+      double t = len > 0.0 ? std::clamp(dot(p - a, ab) / (len * len), 0.0, 1.0) : 0.0;
+      if (lo <= hi) t = std::clamp(t, len > 0.0 ? (lo - s0) / len : 0.0, len > 0.0 ? (hi - s0) / len : 1.0);
+      t = std::clamp(t, 0.0, 1.0);
+      const double d2 = squared_norm(p - (a + ab * t));
+      if (d2 < best_d2) best_d2 = d2, best_s = s0 + t * len;
+    }
+    s0 = s1;
+  }
+  return best_s;
+}
+
+// Point and left normal of the polyline at arc length s (clamped to its ends).
+void path_frame_at(const std::vector<Vec2>& path, double s, Vec2& point, Vec2& normal) {
+  double s0 = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Vec2 ab = path[k] - path[k - 1];
+    const double len = norm(ab);
+    if ((s <= s0 + len || k + 1 == path.size()) && len > 0.0) {
+      const double t = std::clamp((s - s0) / len, 0.0, 1.0);
+      point = path[k - 1] + ab * t;
+      normal = perp(ab / len);
+      return;
+    }
+    s0 += len;
+  }
+  point = path.back();
+  normal = {0.0, 1.0};
+}
+
+double polyline_length(const std::vector<Vec2>& path) {
+  double L = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) L += distance(path[k - 1], path[k]);
+  return L;
+}
+
 }  // namespace
 
 const char* to_string(GuidanceStatus s) {
@@ -178,24 +222,54 @@ void GuidancePlanner::smooth_path() {
 GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed) {
   GuidanceResult res;
   const Vec2 start = obs.pose.p;
-  const Vec2 goal = obs.goal;
 
-  // 1. Visible obstacles' bounding circles inflated by the robot's bounding radius + margin.
-  const double inflate = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
+  // 1. Visible obstacles' cover circles (box_cover) inflated by the robot's bounding radius + margin.
+  inflate_ = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
   inflated_.clear();
   contains_start_.clear();
-  // (An obstacle of another shape than a box: the circles of its parts' covers.)
+  // Each obstacle as the circles of its cover (obstacle_cover: a square block is its bounding
+  // circle, an elongated box or wall a row of small circles, another shape its parts' covers), the
+  // circles the solver's obstacle constraints use.
   thread_local std::vector<Circle> cover;
   for (const VisibleObstacle& o : obs.obstacles) {
-    if (o.parts.empty()) {
-      cover.assign(1, o.bound);
-    } else {
-      obstacle_cover(o, cover);
-    }
+    obstacle_cover(o, cover);
     for (const Circle& piece : cover) {
-      const Circle c{piece.c, piece.r + inflate};
+      const Circle c{piece.c, piece.r + inflate_};
       inflated_.push_back(c);
       contains_start_.push_back(squared_norm(start - c.c) <= c.r * c.r ? 1 : 0);
+    }
+  }
+
+  // The target: the goal, or with a bending reference path the point of the path v_ref·T_h
+  // (at least lookahead_min) ahead of the robot's progress along it, moved forward or sideways to
+  // the first free spot; the rest of the path from there is appended to the result.
+  const std::vector<Vec2>* ref = obs.reference_path;
+  const bool follow = params_.follow_path && ref != nullptr && ref->size() >= 3;
+  Vec2 goal = obs.goal;
+  double s_target = 0.0, ref_length = 0.0;
+  if (follow) {
+    ref_length = polyline_length(*ref);
+    if (obs.step == 0 || !(progress_ >= 0.0)) progress_ = project_in_window(*ref, start, 1.0, 0.0);
+    else progress_ = std::max(progress_, project_in_window(*ref, start, progress_ - 1.0, progress_ + params_.progress_window));
+    const double reach = std::max(std::max(obs.v_ref, 0.0) * params_.horizon_time, params_.lookahead_min);
+    s_target = std::min(progress_ + reach, ref_length);
+    Vec2 n;
+    path_frame_at(*ref, s_target, goal, n);
+    if (!point_free(goal) && s_target < ref_length) {
+      bool found = false;
+      for (double ds = 0.0; ds <= params_.window_ahead + 4.0 && !found; ds += 0.5)
+        for (double dd = 0.0; dd <= params_.path_half_width && !found; dd += 0.5)
+          for (double side : {1.0, -1.0}) {
+            Vec2 q, nq;
+            path_frame_at(*ref, std::min(s_target + ds, ref_length), q, nq);
+            q = q + nq * (side * dd);
+            if (point_free(q)) {
+              goal = q;
+              s_target = std::min(s_target + ds, ref_length);
+              found = true;
+              break;
+            }
+          }
     }
   }
 
@@ -215,6 +289,15 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
       path_.push_back(start);
       path_.push_back(goal);
     }
+    if (follow && s_target < ref_length) {
+      // The reference path beyond the target, to its end (the goal).
+      double s0 = 0.0;
+      for (std::size_t k = 1; k < ref->size(); ++k) {
+        s0 += distance((*ref)[k - 1], (*ref)[k]);
+        if (s0 > s_target + 1e-9) path_.push_back((*ref)[k]);
+      }
+      if (path_.back() != obs.goal) path_.push_back(obs.goal);
+    }
     res.status = status;
     res.fallback = status == GuidanceStatus::kFallback;
     res.path_length = 0.0;
@@ -229,18 +312,28 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   if (!point_free(goal)) return finish(GuidanceStatus::kFallback);
   if (segment_free_from_start(goal)) return finish(GuidanceStatus::kDirect);
 
-  // 2. Sampling window aligned with robot → goal.
+  // 2. Sampling window aligned with robot → goal, or the corridor along the reference path.
   const double goal_dist = distance(start, goal);
   const Vec2 u = (goal - start) / goal_dist;  // goal_dist > 0 here: a free zero-length path is direct
   const Vec2 n = perp(u);
   const double ahead = std::min(goal_dist, obs.sensor.range) + params_.window_ahead;
+  const double s_lo = progress_ - params_.window_back, s_hi = s_target + params_.window_ahead;
   Rng rng(seed);
 
   // 3. Visibility-PRM: keep guards and connectors only.
   for (int s = 0; s < params_.samples; ++s) {
-    const double a = rng.uniform(-params_.window_back, ahead);
-    const double b = rng.uniform(-params_.window_half_width, params_.window_half_width);
-    const Vec2 q = start + u * a + n * b;
+    Vec2 q;
+    if (follow) {
+      const double along = rng.uniform(s_lo, s_hi);
+      const double across = rng.uniform(-params_.path_half_width, params_.path_half_width);
+      Vec2 c, cn;
+      path_frame_at(*ref, along, c, cn);
+      q = c + cn * across;
+    } else {
+      const double a = rng.uniform(-params_.window_back, ahead);
+      const double b = rng.uniform(-params_.window_half_width, params_.window_half_width);
+      q = start + u * a + n * b;
+    }
     if (!point_free(q)) continue;
     // Every guard q can see, with its component.
     seen_roots_.clear();

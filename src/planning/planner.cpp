@@ -52,7 +52,13 @@ const Plan& Planner::plan(const Observation& obs) {
   check_observation(obs);
   const auto t0 = std::chrono::steady_clock::now();
   plan_.clear();
-  do_plan(obs, plan_);
+  if (memory_.params().enabled) {
+    if (obs.step == 0) memory_.clear();
+    memory_.update(obs);
+    do_plan(memory_.augment(obs, remembered_), plan_);
+  } else {
+    do_plan(obs, plan_);
+  }
   // A control that is not finite never leaves the planner: brake instead and say so.
   if (!std::isfinite(plan_.v_cmd) || !std::isfinite(plan_.omega_cmd)) {
     const Vec2 brake = braking_command(obs, 0.1);
@@ -80,6 +86,7 @@ const Plan& Planner::plan_raw(const Observation& obs) {
 
 void Planner::reset(std::uint64_t seed) {
   plan_.clear();
+  memory_.clear();
   do_reset(seed);
 }
 

@@ -57,12 +57,22 @@ SharedOptions read_shared_options(const ParamSet& p);
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.
 // The terminal target of C_guide (eq. cost). The guidance point is the point of the guidance path
 // at arc length `reach` = v_ref·T_h, clamped to the goal. When the goal is nearer than that, the
-// target continues past the goal along the path's last direction by the remaining reach, so the
-// robot crosses the goal at cruise speed (C_vel keeps pulling toward v_ref, and a target on the
-// goal would make the plan loop around it); the episode ends when the goal is reached.
+// target continues past the goal along the path's last direction by the remaining reach (`reach`
+// is computed from the approach speed, approach_speed), so the robot crosses the goal (a target on
+// the goal slows every straight approach and makes the plan loop around it); the episode ends when
+// the goal is reached.
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach);
 
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
+
+// The speed reference near the goal: min(v_ref, √(2·a·d), √(a/κ)) with a = max_decel / 2, d the
+// distance to the goal less half the goal tolerance (so the car can stop within the tolerance at
+// any v_ref) and κ = 2·sin(α)/‖goal − p‖ the curvature of the arc tangent to the heading that
+// meets the goal (so it can turn onto a goal that lies to the side instead of circling it), and at
+// most max(2·‖goal − p‖ / T_h + v_ref·cos²α, 0.3 m/s) (cos α ≥ 0) so the horizon's travel fits
+// the way to a goal off the heading; far from a goal
+// ahead, v_ref. set_measured_state applies it to p.v_ref (T_h = p.horizon · p.dt).
+double approach_speed(const Observation& obs, double v_ref, double horizon_time);
 
 // Indices into obs.obstacles of the visible obstacles whose bounding circle comes within `range`
 // of the robot's centre, nearest first (ties keep the observation's order). `order` is cleared.

@@ -57,6 +57,13 @@ struct GuidanceParams {
   double window_half_width = 6.0;  // half width across robot→goal, m
   double shortcut_step = 0.5;      // resampling step of the shortcutting pass, m
   double useful_cycle_ratio = 1.05;  // keep a same-component connector when it shortens by this factor; ≤ 0 disables
+  // Follow a bending reference path (three or more points): the target is the path's point
+  // max(v_ref·T_h, lookahead_min) ahead of the robot's progress along it, and samples are drawn in
+  // a corridor of ±path_half_width around the path (false: head for the goal, as with a straight path).
+  bool follow_path = true;
+  double lookahead_min = 4.0;      // m
+  double path_half_width = 4.0;    // m
+  double progress_window = 6.0;    // progress along the path is searched up to this far ahead per call, m
 };
 
 enum class GuidanceStatus {
@@ -111,6 +118,8 @@ class GuidancePlanner {
 
   GuidanceParams params_;
   std::vector<Circle> inflated_;
+  double inflate_ = 0.0;                       // robot bounding radius + margin, m
+  double progress_ = -1.0;                     // arc length reached along the reference path, m
   std::vector<unsigned char> contains_start_;  // inflated_[k] contains the start
   std::vector<Vec2> nodes_;
   std::vector<int> parent_;                    // union-find over nodes

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "occnav/planning/observation.hpp"
+#include "occnav/planning/obstacle_memory.hpp"
 #include "occnav/planning/params.hpp"
 #include "occnav/planning/plan.hpp"
 
@@ -41,10 +42,15 @@ class Planner {
  protected:
   virtual void do_plan(const Observation& obs, Plan& out) = 0;
   virtual void do_reset(std::uint64_t /*seed*/) {}
+  // Planners that call this see, besides the visible obstacles, the static ones they saw
+  // recently (obstacle_memory.hpp); off unless called.
+  void use_obstacle_memory(const ObstacleMemoryParams& p) { memory_ = ObstacleMemory(p); }
   ParamSet params_;
 
  private:
   Plan plan_;
+  ObstacleMemory memory_{ObstacleMemoryParams{false, 0.0, 0.0}};
+  Observation remembered_;  // the observation with remembered obstacles (buffers reused)
 };
 
 // Braking command for one control period: speed reduced by the car's maximum deceleration,

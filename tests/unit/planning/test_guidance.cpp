@@ -36,12 +36,21 @@ void add_wall_with_gap(Observation& obs) {
   }
 }
 
-void expect_path_free(const GuidancePlanner& g) {
+// Every segment of the last path misses every inflated circle, and keeps the inflation (robot
+// bounding radius + margin) from every obstacle box, checked by walking each segment in 1 cm steps.
+void expect_path_free(const GuidancePlanner& g, const Observation& obs) {
   const auto& path = g.path();
-  for (std::size_t k = 1; k < path.size(); ++k)
+  const double inflate = obs.robot->bounding_radius() + g.params().margin;
+  for (std::size_t k = 1; k < path.size(); ++k) {
     for (const Circle& c : g.inflated())
-      EXPECT_FALSE(segment_hits_circle(path[k - 1], path[k], c))
-          << "segment " << k << " (" << path[k].x << ", " << path[k].y << ") hits (" << c.c.x << ", " << c.c.y << ")";
+      EXPECT_FALSE(segment_hits_circle(path[k - 1], path[k], c)) << "segment " << k;
+    const int n = std::max(1, static_cast<int>(distance(path[k - 1], path[k]) / 0.01));
+    for (int i = 0; i <= n; ++i) {
+      const Vec2 p = path[k - 1] + (path[k] - path[k - 1]) * (static_cast<double>(i) / n);
+      for (const auto& o : obs.obstacles)
+        EXPECT_GT(o.box.distance_to(p), inflate - 1e-9) << "segment " << k << " at (" << p.x << ", " << p.y << ")";
+    }
+  }
 }
 
 TEST(Guidance, FindsGapInWall) {
@@ -56,7 +65,7 @@ TEST(Guidance, FindsGapInWall) {
   EXPECT_EQ(g.path().back(), s.obs.goal);
   // Inflation = block bounding radius + robot bounding radius + margin.
   EXPECT_NEAR(g.inflated()[0].r, 0.75 * std::sqrt(2.0) + s.robot.bounding_radius() + 0.1, 1e-12);
-  expect_path_free(g);
+  expect_path_free(g, s.obs);
   // The path crosses x = 6 inside the gap.
   bool crossed = false;
   for (std::size_t k = 1; k < g.path().size(); ++k) {
@@ -101,7 +110,7 @@ TEST(Guidance, SucceedsAcrossSeeds) {
     const GuidanceResult res = g.plan(s.obs, derive_seed(s.obs.seed, static_cast<std::uint64_t>(step)));
     if (res.fallback) continue;
     ++found;
-    expect_path_free(g);
+    expect_path_free(g, s.obs);
   }
   EXPECT_GE(found, 19);
 }
@@ -121,7 +130,7 @@ TEST(Guidance, PrefersTheShorterGapAcrossSeeds) {
     const GuidanceResult res = g.plan(s.obs, derive_seed(s.obs.seed, static_cast<std::uint64_t>(step)));
     if (res.fallback) continue;
     ++found;
-    expect_path_free(g);
+    expect_path_free(g, s.obs);
     near_gap += res.point.y > 0.0 ? 1 : 0;
   }
   EXPECT_GE(found, 19);
@@ -170,6 +179,60 @@ TEST(Guidance, LeavesAnInflatedCircleThatContainsTheRobot) {
   GuidancePlanner g;
   const GuidanceResult res = g.plan(s.obs, derive_seed(s.obs.seed, 1));
   EXPECT_FALSE(res.fallback);
+}
+
+// A hairpin: the reference path runs east under a 21 m divider (y = 3, x from −5 to 16), turns
+// around its end and comes back west above it to the goal (2, 6). The straight robot→goal line
+// crosses the divider; following the path, the target is v_ref·T_h = 10.8 m along the first leg.
+TEST(Guidance, FollowsAHairpinReferencePathAroundItsDivider) {
+  Scene s;
+  const std::vector<Vec2> path{{0.0, 0.0}, {18.0, 0.0}, {18.0, 6.0}, {2.0, 6.0}};
+  s.obs.reference_path = &path;
+  s.obs.goal = path.back();
+  VisibleObstacle divider;
+  divider.id = 0;
+  divider.box = {{5.5, 3.0}, {21.0, 0.3}, 0.0};
+  divider.bound = divider.box.bounding_circle();
+  s.obs.obstacles.push_back(divider);
+  GuidancePlanner g;
+  const GuidanceResult res = g.plan(s.obs, derive_seed(s.obs.seed, 0));
+  EXPECT_FALSE(res.fallback);
+  EXPECT_NEAR(res.point.x, 10.8, 1e-9);
+  EXPECT_NEAR(res.point.y, 0.0, 1e-9);
+  EXPECT_EQ(g.path().back(), s.obs.goal);
+  expect_path_free(g, s.obs);
+  // From the far end of the first leg (progress 17 m), the target lies on the return leg.
+  s.obs.step = 1;
+  s.obs.pose = Pose{{17.0, 0.0}, 0.0};
+  const GuidanceResult back = g.plan(s.obs, derive_seed(s.obs.seed, 1));
+  EXPECT_FALSE(back.fallback);
+  EXPECT_GT(back.point.y, 3.0);
+  expect_path_free(g, s.obs);
+  // Heading for the goal instead, the planner sees no way through the divider.
+  GuidanceParams straight;
+  straight.follow_path = false;
+  GuidancePlanner h(straight);
+  s.obs.step = 0;
+  s.obs.pose = Pose{{0.0, 0.0}, 0.0};
+  EXPECT_TRUE(h.plan(s.obs, derive_seed(s.obs.seed, 0)).fallback);
+}
+
+// A 20 m wall beside the route (1.5 m to its left, x from −2 to 18): its bounding circle (radius
+// > 10 m) would hold the goal; its cover (⌈10 / 0.15⌉ = 67 circles of radius hypot(10/67, 0.15) ≈ 0.21 m)
+// leaves the straight line free.
+TEST(Guidance, CoverCirclesKeepTheLaneBesideALongWall) {
+  Scene s;
+  VisibleObstacle w;
+  w.id = 0;
+  w.box = {{8.0, 1.65}, {20.0, 0.3}, 0.0};
+  w.bound = w.box.bounding_circle();
+  s.obs.obstacles.push_back(w);
+  ASSERT_LT(distance(s.obs.goal, w.bound.c), w.bound.r);  // the bounding circle holds the goal
+  GuidancePlanner g;
+  const GuidanceResult res = g.plan(s.obs, derive_seed(s.obs.seed, 0));
+  EXPECT_EQ(res.status, GuidanceStatus::kDirect);
+  EXPECT_EQ(g.inflated().size(), 67u);  // ceil(10 / 0.15)
+  expect_path_free(g, s.obs);
 }
 
 TEST(Guidance, PointAtArcLength) {
