@@ -83,6 +83,8 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
+      {"reverse_distance", K::kNumber, 1.5, "m", 0.0, 20.0, {},
+       "when min_speed < 0: distance backed out of a dead end (no free forward arc) after failed or held solves (0: never reverse)"},
       {"remember_obstacles", K::kBool, 0.0, "", 0, 1, {},
        "remember static obstacles seen in the last memory_time seconds while out of view (default false: the paper's visible-only input; README, Robustness)"},
       {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
@@ -128,6 +130,10 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_r_max_ = p.number("risk_r_max");
   risk_r_max_time_ = p.number("risk_r_max_time");
   recovery_iterations_ = p.integer("recovery_iterations");
+  branch::ReverseParams rp;
+  rp.distance = p.number("reverse_distance");
+  rp.margin = shared_.safety_margin;
+  reverse_.set_params(rp);
   relax_after_ = p.integer("recovery_relax_after");
   relax_levels_ = p.integer("recovery_relax_levels");
   risk_params_.sigma = p.number("risk_sigma");
@@ -159,6 +165,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
 void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   solver_.reset();
   fallback_.reset();
+  reverse_.reset();
   failures_ = 0;
   successes_ = 0;
   held_ = 0;
@@ -288,6 +295,17 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   const GuidanceResult guide = guidance_.plan(obs, derive_seed(obs.seed, static_cast<std::uint64_t>(obs.step)));
   out.guidance_path = guidance_.path();
   out.guidance_point = guide.point;
+
+  // Backing out of a dead end (reverse_manoeuvre.hpp): while a manoeuvre runs, or when the robot
+  // is stuck (a failed solve, or 5 held ones, while standing) and no forward arc is free.
+  const bool stuck = failures_ >= 1 || held_ >= 5;
+  if (reverse_.active() || (stuck && reverse_.try_start(obs, guide.point))) {
+    reverse_.command(obs, out);
+    solver_.reset();  // the next solve starts from the new pose, cold
+    failures_ = 0;
+    held_ = 0;
+    return;
+  }
 
   const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();

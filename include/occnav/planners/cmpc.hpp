@@ -19,7 +19,9 @@
 //      branches' u(0), which agree to the ADMM tolerance when N_c > 0); with N_c = 0 the rule
 //      `executed_branch` picks one branch;
 //   7. on failure (non-finite, or not converged with constraints violated) the fallback brakes
-//      at the car's deceleration limit along the last good plan's yaw rate, status kFallback.
+//      at the car's deceleration limit along the last good plan's yaw rate, status kFallback;
+//   8. when the scenario allows reversing and the robot is stuck facing a block, an open-loop
+//      reverse manoeuvre backs it out (reverse_manoeuvre.hpp), status kOpenLoop.
 #pragma once
 
 #include <array>
@@ -30,6 +32,7 @@
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/occlusion.hpp"
 #include "occnav/planners/registry.hpp"
+#include "occnav/planners/reverse_manoeuvre.hpp"
 #include "occnav/planning/risk_regions.hpp"
 #include "occnav/solver/consensus_solver.hpp"
 
@@ -94,6 +97,7 @@ class CmpcPlanner final : public Planner {
   std::vector<std::vector<RiskCircle>> branch_risk_;  // per branch, for the plan record
   std::vector<int> obstacle_order_;
   branch::BrakingFallback fallback_;  // last good plan, braking command, fallback count
+  branch::ReverseManoeuvre reverse_;  // backing out of a dead end when min_speed < 0
 };
 
 }  // namespace occnav
