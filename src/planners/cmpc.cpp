@@ -85,6 +85,11 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
+      {"reverse_distance", K::kNumber, 1.5, "m", 0.0, 20.0, {},
+       "when min_speed < 0: distance backed out of a dead end (no free forward arc) after failed or held solves (0: never reverse)"},
+      {"remember_obstacles", K::kBool, 0.0, "", 0, 1, {},
+       "remember static obstacles seen in the last memory_time seconds while out of view (default false: the paper's visible-only input; README, Robustness)"},
+      {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
   });
   append(branch::scope_params());  // safety distances and scope
   return d;
@@ -109,6 +114,7 @@ PlannerInfo mpc_worst_info() {
 
 CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
     : Planner(std::move(params)), name_(std::move(name)), shared_(branch::read_shared_options(params_)) {
+  use_obstacle_memory({params_.boolean("remember_obstacles"), params_.number("memory_time"), 30.0});
   const ParamSet& p = params_;
   branch_vobs_ = p.list("branch_vobs");
   if (branch_vobs_.empty() || static_cast<int>(branch_vobs_.size()) > solver::kMaxBranches)
@@ -127,6 +133,10 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_r_max_ = p.number("risk_r_max");
   risk_r_max_time_ = p.number("risk_r_max_time");
   recovery_iterations_ = p.integer("recovery_iterations");
+  branch::ReverseParams rp;
+  rp.distance = p.number("reverse_distance");
+  rp.margin = shared_.safety_margin;
+  reverse_.set_params(rp);
   relax_after_ = p.integer("recovery_relax_after");
   relax_levels_ = p.integer("recovery_relax_levels");
   risk_params_.sigma = p.number("risk_sigma");
@@ -158,6 +168,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
 void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   solver_.reset();
   fallback_.reset();
+  reverse_.reset();
   failures_ = 0;
   successes_ = 0;
   held_ = 0;
@@ -215,7 +226,8 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const double inflate = robot.bounding_radius() + shared_.safety_margin;
   branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
-  const double v_ref = problem_.v_ref;
+  // (The nominal reference speed, not the goal approach's lower one: approach_speed in branch_common.)
+  const double v_ref = shared_.v_ref_param < 0.0 ? obs.v_ref : shared_.v_ref_param;
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
   risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
   // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
@@ -289,6 +301,17 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   const GuidanceResult guide = guidance_.plan(obs, derive_seed(obs.seed, static_cast<std::uint64_t>(obs.step)));
   out.guidance_path = guidance_.path();
   out.guidance_point = guide.point;
+
+  // Backing out of a dead end (reverse_manoeuvre.hpp): while a manoeuvre runs, or when the robot
+  // is stuck (a failed solve, or 5 held ones, while standing) and no forward arc is free.
+  const bool stuck = failures_ >= 1 || held_ >= 5;
+  if (reverse_.active() || (stuck && reverse_.try_start(obs, guide.point))) {
+    reverse_.command(obs, out);
+    solver_.reset();  // the next solve starts from the new pose, cold
+    failures_ = 0;
+    held_ = 0;
+    return;
+  }
 
   const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
