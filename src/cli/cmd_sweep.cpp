@@ -87,21 +87,24 @@ int sweep(const SweepArgs& a) {
   const CancelScope cancel;  // first SIGINT/SIGTERM: stop at the next control step; second: at once
   so.stop = &cancel.flag();
   if (!a.quiet) so.on_progress = make_progress_printer("sweep " + suite.name);
-  // Large suites: progress while the cases are expanded, and a signal stops the expansion.
+  // The cases are never expanded into memory: SuiteCases decodes case k from its index. Up to
+  // kMaxResolvedSuiteCases they are resolved once here (the suite's identity and the check of
+  // every parameter, before anything is written), with progress, and a signal stops it.
   const bool tty = isatty(STDERR_FILENO);
-  std::vector<SweepCase> cases;
+  const SuiteCases cases(suite);
+  SuiteIdentity identity;
   try {
-    cases = expand_suite(suite, [&](std::size_t done, std::size_t total) {
+    identity = identify_suite(cases, [&](std::uint64_t done, std::uint64_t total) {
       if (!a.quiet && total >= 10000 && (done % 10000 == 0 || done == total))
-        std::cerr << (tty ? "\r" : "") << "sweep " << suite.name << ": expanding cases " << done << "/" << total
+        std::cerr << (tty ? "\r" : "") << "sweep " << suite.name << ": checking cases " << done << "/" << total
                   << (tty ? "" : "\n") << std::flush;
       return !cancel.requested();
     });
   } catch (const ExpansionStopped&) {
-    std::fprintf(stderr, "\noccnav: sweep interrupted while expanding the suite; nothing was run\n");
+    std::fprintf(stderr, "\noccnav: sweep interrupted while checking the suite's cases; nothing was run\n");
     return 130;
   }
-  if (!a.quiet && tty && cases.size() >= 10000) std::cerr << "\n";
+  if (!a.quiet && tty && identity.every_case_resolved && cases.size() >= 10000) std::cerr << "\n";
   const std::string dir = a.out.empty() ? "sweeps/" + suite.name : a.out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -111,7 +114,7 @@ int sweep(const SweepArgs& a) {
                                                    std::to_string(so.shard.count)
                                              : std::string()) +
                          ".db";
-  const SweepSummary s = run_sweep(suite, cases, db, so);
+  const SweepSummary s = run_sweep(suite, cases, identity, db, so);
   std::printf("suite %s: %zu cases, %zu in shard %s, %zu already done, %zu run (%zu failed) in %.1f s\nresults: %s\n",
               suite.name.c_str(), s.cases, s.in_shard, so.shard.text().c_str(), s.skipped, s.ran, s.failed, s.elapsed_s,
               db.c_str());

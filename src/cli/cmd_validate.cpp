@@ -36,8 +36,12 @@ int validate(const std::vector<std::string>& files) {
     try {
       const std::string text = read_input_file(f);
       if (looks_like_suite(text, f)) {
-        const auto cases = expand_suite(load_suite_text(text, f));
-        std::cout << f << ": ok (suite, " << cases.size() << " cases)\n";
+        // The checks a sweep makes before it runs (identify_suite), without expanding the cases.
+        const Suite suite = load_suite_text(text, f);
+        const SuiteCases cases(suite);
+        const SuiteIdentity identity = identify_suite(cases);
+        std::cout << f << ": ok (suite, " << cases.size() << " cases"
+                  << (identity.every_case_resolved ? "" : "; checked per scene source, planner and grid value") << ")\n";
       } else {
         load_scenario_text(text, f);
         std::cout << f << ": ok\n";

@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 
+#include "occnav/core/deadline.hpp"
 #include "occnav/planning/episode_observation.hpp"
 #include "occnav/planners/registry.hpp"
 #include "occnav/sim/perception.hpp"
@@ -247,7 +248,7 @@ EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const Episo
   m.substeps = std::max(1L, std::lround(sim.physics_rate / sim.control_rate));
   m.control_dt = m.dt * static_cast<double>(m.substeps);
   m.max_physics_steps = std::lround(std::ceil(sim.time_limit / m.dt - 1e-9));
-  m.vehicle.reset(scenario.robot.start);
+  m.vehicle.reset(scenario.robot.start, scenario.robot.start_speed);
   // Format 2 `visible` triggers ask perception (never called for a scene without them).
   m.world.set_visibility_test([&m](const Pose& pose, int i) { return m.perception.is_visible(pose, i); });
 
@@ -318,6 +319,25 @@ void EpisodeSim::stop_here(const std::string& status) {
   m.done = true;
 }
 
+std::optional<std::chrono::steady_clock::time_point> EpisodeSim::wall_deadline() const {
+  const Impl& m = *impl_;
+  if (!(m.options.wall_clock_limit_s > 0.0)) return std::nullopt;
+  return m.wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(m.options.wall_clock_limit_s));
+}
+
+bool EpisodeSim::wall_clock_exceeded() const {
+  const Impl& m = *impl_;
+  return m.options.wall_clock_limit_s > 0.0 &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - m.wall_start).count() >
+             m.options.wall_clock_limit_s;
+}
+
+void EpisodeSim::stop_wall_clock() {
+  stop_here("error: wall-clock limit");
+  impl_->stop_reason = "wall clock";
+}
+
 void EpisodeSim::fail(const std::string& status) {
   Impl& m = *impl_;
   m.result.status = status;
@@ -383,9 +403,15 @@ EpisodeResult run_episode(const Scenario& scenario, const EpisodeOptions& option
     }
     const Plan* plan = nullptr;
     try {
+      // The wall-clock limit reaches inside plan(): the solver stops between ADMM iterations.
+      const DeadlineScope deadline(sim.wall_deadline());
       plan = &planner->plan(obs);
     } catch (const std::exception& e) {
       sim.stop_here(std::string("error: planner ") + options.planner + ": " + e.what());
+      break;
+    }
+    if (sim.wall_clock_exceeded()) {  // a plan cut short is not executed
+      sim.stop_wall_clock();
       break;
     }
     sim.step(*plan);

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -17,10 +20,15 @@ namespace occnav {
 
 namespace fs = std::filesystem;
 
-std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, const std::vector<SweepCase>& cases,
-                                         std::size_t per_kind) {
-  std::map<std::string, const SweepCase*> by_id;
-  for (const auto& c : cases) by_id[c.id] = &c;
+namespace {
+
+// A row's scenario (null: the row is of no case of this suite).
+using ScenarioOf = std::function<std::shared_ptr<const Scenario>(const EpisodeRow&)>;
+// A row's case (nullopt: none).
+using CaseOf = std::function<std::optional<SweepCase>(const EpisodeRow&)>;
+
+std::vector<NotableEpisode> pick(const std::vector<EpisodeRow>& rows, const ScenarioOf& scenario_of,
+                                 std::size_t per_kind) {
   std::vector<NotableEpisode> out;
   std::map<std::string, std::size_t> index;  // case id → position in out
   const auto add = [&](const EpisodeRow& r, const std::string& reason) {
@@ -40,8 +48,8 @@ std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, co
   std::map<std::pair<std::string, std::string>, std::size_t> counts;  // (group, kind) → picked
   std::map<std::string, const EpisodeRow*> worst;                      // group → largest peak_lat_acc
   for (const auto& r : rows) {
-    const auto c = by_id.find(r.case_id);
-    if (c == by_id.end()) continue;
+    const std::shared_ptr<const Scenario> scenario = scenario_of(r);
+    if (!scenario) continue;
     const std::string g = group_key(r);
     const auto kind = [&](const std::string& k) {
       if (counts[{g, k}]++ < per_kind) add(r, k);
@@ -52,7 +60,7 @@ std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, co
     }
     if (r.metric("collision") > 0.5) kind("collision");
     const double duration = r.metric("duration");
-    if (r.metric("success") < 0.5 && std::isfinite(duration) && duration < c->second->scenario->sim.time_limit - 1e-6)
+    if (r.metric("success") < 0.5 && std::isfinite(duration) && duration < scenario->sim.time_limit - 1e-6)
       kind("stalled");
     if (r.metric("fallback_count") > 0.5) kind("fallbacks");
     const double acc = r.metric("peak_lat_acc");
@@ -63,18 +71,18 @@ std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, co
   return out;
 }
 
-std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& picked, const std::vector<SweepCase>& cases,
-                                           const std::vector<EpisodeRow>& rows, const std::string& out_dir,
-                                           const EpisodeFunction& episode) {
-  std::map<std::string, const SweepCase*> by_id;
-  for (const auto& c : cases) by_id[c.id] = &c;
+std::vector<NotableEpisode> record(const std::vector<NotableEpisode>& picked, const CaseOf& case_of,
+                                   const std::vector<EpisodeRow>& rows, const std::string& out_dir,
+                                   const EpisodeFunction& episode) {
   std::map<std::string, const EpisodeRow*> row_of;
   for (const auto& r : rows) row_of[r.case_id] = &r;
   std::vector<NotableEpisode> out;
   for (NotableEpisode n : picked) {
-    const auto c = by_id.find(n.case_id);
-    if (c == by_id.end()) continue;
-    const SweepCase& sc = *c->second;
+    const auto row = row_of.find(n.case_id);
+    if (row == row_of.end()) continue;
+    const std::optional<SweepCase> found = case_of(*row->second);
+    if (!found) continue;
+    const SweepCase& sc = *found;
     // The sweep's own episode options (sweep.cpp), with the steps recorded.
     EpisodeOptions eo;
     eo.planner = sc.planner;
@@ -112,6 +120,54 @@ std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& pi
     out.push_back(std::move(n));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, const std::vector<SweepCase>& cases,
+                                         std::size_t per_kind) {
+  std::map<std::string, const SweepCase*> by_id;
+  for (const auto& c : cases) by_id[c.id] = &c;
+  return pick(rows, [&](const EpisodeRow& r) -> std::shared_ptr<const Scenario> {
+    const auto c = by_id.find(r.case_id);
+    return c == by_id.end() ? nullptr : c->second->scenario;
+  }, per_kind);
+}
+
+std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& picked, const std::vector<SweepCase>& cases,
+                                           const std::vector<EpisodeRow>& rows, const std::string& out_dir,
+                                           const EpisodeFunction& episode) {
+  std::map<std::string, const SweepCase*> by_id;
+  for (const auto& c : cases) by_id[c.id] = &c;
+  return record(picked, [&](const EpisodeRow& r) -> std::optional<SweepCase> {
+    const auto c = by_id.find(r.case_id);
+    if (c == by_id.end()) return std::nullopt;
+    return *c->second;
+  }, rows, out_dir, episode);
+}
+
+std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, const SuiteCases& cases,
+                                         std::size_t per_kind) {
+  // Rows come in case order, so consecutive rows mostly share a scene (SuiteCases keeps the last).
+  std::shared_ptr<const Scenario> last;
+  std::string last_hash;
+  return pick(rows, [&](const EpisodeRow& r) -> std::shared_ptr<const Scenario> {
+    if (r.case_index < 0 || static_cast<std::uint64_t>(r.case_index) >= cases.size()) return nullptr;
+    const auto s = cases.scenario_at(static_cast<std::uint64_t>(r.case_index));
+    if (s != last) last = s, last_hash = scenario_content_hash(*s);
+    return last_hash == r.scenario_hash ? s : nullptr;
+  }, per_kind);
+}
+
+std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& picked, const SuiteCases& cases,
+                                           const std::vector<EpisodeRow>& rows, const std::string& out_dir,
+                                           const EpisodeFunction& episode) {
+  return record(picked, [&](const EpisodeRow& r) -> std::optional<SweepCase> {
+    if (r.case_index < 0 || static_cast<std::uint64_t>(r.case_index) >= cases.size()) return std::nullopt;
+    SweepCase c = cases.at(static_cast<std::uint64_t>(r.case_index));
+    if (c.id != r.case_id) return std::nullopt;
+    return c;
+  }, rows, out_dir, episode);
 }
 
 }  // namespace occnav

@@ -1,6 +1,8 @@
 // Consensus ADMM over branches with an ALM-Newton branch solver (see the header).
 #include "occnav/solver/consensus_solver.hpp"
 
+#include "occnav/core/deadline.hpp"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -313,6 +315,12 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
   // ---- ADMM iterations, Algorithm 1 lines 4–10 ----
   const int m_cons = nc * static_cast<int>(mask.sum());
   for (int it = 0; it < o.max_iterations; ++it) {
+    // The episode's wall-clock limit, inside the solve: stop with the iterate of the last
+    // iteration (unconverged). Reads no clock unless a deadline is set on this thread.
+    if (it > 0 && deadline_passed()) {
+      rep.deadline_stop = true;
+      break;
+    }
     ConsensusTerm cons;
     cons.target = w.target.data();
     cons.n_steps = nc;

@@ -330,6 +330,14 @@ std::set<std::string> ResultsDb::finished_case_ids(bool include_failed) const {
   return ids;
 }
 
+std::size_t ResultsDb::finished_in_shard(std::size_t count, std::size_t index, bool include_failed) const {
+  std::lock_guard lock(*mutex_);
+  const std::string sql = "SELECT count(*) FROM episodes WHERE case_index % " + std::to_string(count) +
+                          " = " + std::to_string(index) + (include_failed ? "" : " AND status='ok'");
+  Stmt s(db_, sql);
+  return s.step() ? static_cast<std::size_t>(s.integer(0)) : 0;
+}
+
 std::vector<std::string> ResultsDb::metric_columns() const {
   std::vector<std::string> cols;
   Stmt s(db_, "PRAGMA table_info(episodes)");

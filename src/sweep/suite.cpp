@@ -379,3 +379,164 @@ void limit_generated(Suite& suite, std::uint64_t count) {
 }
 
 }  // namespace occnav
+
+namespace occnav {
+
+namespace {
+
+// content_hash (FNV-1a, then SplitMix64) fed piece by piece: the same value as content_hash of
+// the concatenated text, without building it.
+class StreamHash {
+ public:
+  void add(std::string_view text) {
+    for (char c : text) {
+      h_ ^= static_cast<unsigned char>(c);
+      h_ *= 0x100000001b3ull;
+    }
+  }
+  std::uint64_t value() const { return mix64(h_); }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace
+
+std::shared_ptr<const Scenario> SuiteCases::scenario_at(std::uint64_t index) const {
+  if (index >= total_) throw InternalError("SuiteCases::scenario_at: case " + std::to_string(index));
+  std::uint64_t per_scene = suite_.planners.size() * suite_.seeds.size();
+  for (const auto& a : suite_.grid) per_scene *= a.values.size();
+  return scene(index / per_scene).scenario;
+}
+
+std::string SuiteCases::description_text() const {
+  std::string t = "occnav-suite/2\n";
+  for (std::size_t i = 0; i < suite_.scenarios.size(); ++i) {
+    const ScenarioSource& s = suite_.scenarios[i];
+    if (s.kind == ScenarioSource::Kind::kFile) t += "file=" + files_[i].hash + "\n";
+    else  // the first scene's content stands for the family's parameters
+      t += "generate=" + s.generator.name() + " first=" + scene(source_first_[i]).hash +
+           " seeds=" + std::to_string(s.first_seed) + "+" + std::to_string(s.count) + "\n";
+  }
+  for (const auto& p : suite_.planners) {
+    t += "planner=" + p + "\n";
+    for (const auto& [k, v] : ParamSet(find_planner(p).declare()).values()) t += "default." + k + "=" + to_text(v) + "\n";
+  }
+  for (const auto s : suite_.seeds) t += "seed=" + std::to_string(s) + "\n";
+  for (const auto& a : suite_.grid) {
+    t += "grid=" + a.key + "\n";
+    for (const auto& v : a.values) t += "value=" + v + "\n";
+  }
+  for (const auto& [planner, kv] : suite_.planner_params)
+    for (const auto& p : kv) t += "fixed." + planner + "." + p.key + "=" + p.text + "\n";
+  return t;
+}
+
+SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(std::uint64_t, std::uint64_t)>& progress) {
+  const Suite& suite = cases.suite();
+  const std::uint64_t total = cases.size();
+  SuiteIdentity id;
+  if (total <= kMaxResolvedSuiteCases) {
+    // suite_hash() of every id in order, streamed; the ids seen (at most 100000 of 16 bytes)
+    // catch two cases of one configuration.
+    StreamHash h;
+    h.add("occnav-suite/1\n");
+    std::set<std::string> ids;
+    for (std::uint64_t k = 0; k < total; ++k) {
+      const SweepCase c = cases.at(k);
+      if (!ids.insert(c.id).second)
+        throw InputError(suite.file + ": two cases resolve to the same configuration (planner '" + c.planner +
+                         "', scenario '" + c.scenario->name + "', seed " + std::to_string(c.seed) +
+                         "); remove the duplicate scenario or grid value");
+      h.add(c.id);
+      h.add("\n");
+      ++id.resolved;
+      if (progress && k % 1000 == 999 && !progress(k + 1, total)) throw ExpansionStopped();
+    }
+    id.hash = hash_hex(h.value());
+    id.every_case_resolved = true;
+    return id;
+  }
+  // Structural checks. Repeated scenes: the same file content twice, or generated sources of one
+  // family and parameters with overlapping seeds.
+  std::set<std::string> file_hashes;
+  for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
+    const ScenarioSource& s = suite.scenarios[i];
+    std::uint64_t first_case = 0;
+    {
+      std::uint64_t per_scene = suite.planners.size() * suite.seeds.size();
+      for (const auto& a : suite.grid) per_scene *= a.values.size();
+      std::uint64_t scene_no = 0;
+      for (std::size_t j = 0; j < i; ++j)
+        scene_no += suite.scenarios[j].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[j].count;
+      first_case = scene_no * per_scene;
+    }
+    const auto sc = cases.scenario_at(first_case);
+    const std::string hash = scenario_content_hash(*sc);
+    if (s.kind == ScenarioSource::Kind::kFile && !file_hashes.insert(hash).second)
+      throw InputError(s.where, "scenario '" + sc->name + "' is listed twice (the same content); remove the duplicate");
+    for (std::size_t j = 0; j < i; ++j) {
+      const ScenarioSource& o = suite.scenarios[j];
+      if (s.kind != ScenarioSource::Kind::kGenerated || o.kind != ScenarioSource::Kind::kGenerated) continue;
+      const bool overlap = s.first_seed < o.first_seed + o.count && o.first_seed < s.first_seed + s.count;
+      if (!overlap || s.generator.name() != o.generator.name()) continue;
+      // Same family with overlapping seeds: the same scenes unless the parameters differ.
+      std::uint64_t o_first = 0;
+      for (std::size_t m = 0; m < j; ++m)
+        o_first += suite.scenarios[m].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[m].count;
+      std::uint64_t per_scene = suite.planners.size() * suite.seeds.size();
+      for (const auto& a : suite.grid) per_scene *= a.values.size();
+      const std::uint64_t seed = std::max(s.first_seed, o.first_seed);
+      std::uint64_t s_first = 0;
+      for (std::size_t m = 0; m < i; ++m)
+        s_first += suite.scenarios[m].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[m].count;
+      const auto a = cases.scenario_at((s_first + (seed - s.first_seed)) * per_scene);
+      const auto b = cases.scenario_at((o_first + (seed - o.first_seed)) * per_scene);
+      if (scenario_content_hash(*a) == scenario_content_hash(*b))
+        throw InputError(s.where, "generates the scenes of an earlier entry again (family '" + s.generator.name() +
+                                      "', seed " + std::to_string(seed) + "); remove the duplicate");
+    }
+  }
+  // Grid values of one axis that a planner reads as the same value.
+  for (const auto& planner : suite.planners) {
+    const ParamSet declared(find_planner(planner).declare());
+    for (const auto& axis : suite.grid) {
+      if (!declared.has(axis.key)) continue;  // the resolution below reports it
+      std::set<std::string> seen;
+      for (std::size_t v = 0; v < axis.values.size(); ++v) {
+        ParamSet p = declared;
+        const SourceLocation& where = v < axis.value_where.size() ? axis.value_where[v] : axis.where;
+        p.set_from_text(axis.key, axis.values[v], where);
+        std::string text;
+        for (const auto& [k, val] : p.values())
+          if (k == axis.key) text = to_text(val);
+        if (!seen.insert(text).second)
+          throw InputError(where, "grid value '" + axis.values[v] + "' of planner." + axis.key +
+                                      " is the same value as an earlier one for planner '" + planner + "'");
+      }
+    }
+  }
+  // One case per scene source and planner, and one per grid value (the other keys at their first
+  // value): bad keys and values are found before anything runs.
+  std::uint64_t grid_points = 1;
+  for (const auto& a : suite.grid) grid_points *= a.values.size();
+  const std::uint64_t n_seeds = suite.seeds.size(), n_planners = suite.planners.size();
+  std::uint64_t scene_no = 0;
+  for (const auto& src : suite.scenarios) {
+    for (std::uint64_t pl = 0; pl < n_planners; ++pl) {
+      const std::uint64_t base = ((scene_no * n_planners + pl) * grid_points) * n_seeds;
+      (void)cases.at(base);
+      ++id.resolved;
+      std::uint64_t stride = grid_points;
+      for (const auto& a : suite.grid) {
+        stride /= a.values.size();
+        for (std::uint64_t v = 1; v < a.values.size(); ++v, ++id.resolved) (void)cases.at(base + v * stride * n_seeds);
+      }
+    }
+    scene_no += src.kind == ScenarioSource::Kind::kFile ? 1 : src.count;
+  }
+  id.hash = hash_hex(content_hash(cases.description_text()));
+  return id;
+}
+
+}  // namespace occnav

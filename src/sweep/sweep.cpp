@@ -4,10 +4,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
+#include <memory>
 #include <mutex>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include "occnav/core/process.hpp"
@@ -112,56 +113,53 @@ EpisodeRow make_row(const SweepCase& c, const EpisodeResult& r, double wall_s, c
   return row;
 }
 
-SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, const std::string& db_path,
-                       const SweepOptions& options) {
+namespace {
+
+// The shard's cases, produced one at a time in index order (k = I, I + N, ...), skipping the
+// finished ones: what run_sweep iterates, whatever the suite's size.
+struct CaseStream {
+  std::uint64_t total = 0;
+  std::function<SweepCase(std::uint64_t)> at;
+  std::string hash;
+};
+
+SweepSummary run_stream(const Suite& suite, const CaseStream& cases, const std::string& db_path,
+                        const SweepOptions& options) {
   const auto t0 = Clock::now();
-  const std::string hash = suite_hash(cases);
   // One sweep per database: a second one is refused (naming the holder) before anything runs.
   const DatabaseLock db_lock(db_path);
-  ResultsDb db = ResultsDb::open_for_suite(db_path, suite.name, hash, cases.size());
+  ResultsDb db = ResultsDb::open_for_suite(db_path, suite.name, cases.hash, static_cast<std::size_t>(cases.total));
 
-  // This shard's cases, minus the finished ones.
+  // The finished cases (the database's own size in memory, not the suite's).
   const std::set<std::string> done = db.finished_case_ids(!options.retry_failed);
-  std::vector<const SweepCase*> todo;
+  const Shard& shard = options.shard;
   SweepSummary summary;
-  summary.cases = cases.size();
+  summary.cases = static_cast<std::size_t>(cases.total);
   summary.db_path = db_path;
-  for (const auto& c : cases) {
-    if (!options.shard.contains(c.index)) continue;
-    ++summary.in_shard;
-    if (done.count(c.id)) ++summary.skipped;
-    else todo.push_back(&c);
-  }
+  summary.in_shard = cases.total > shard.index ? static_cast<std::size_t>((cases.total - shard.index - 1) / shard.count + 1) : 0;
 
   const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(tbb::info::default_concurrency());
   nlohmann::json manifest = sweep_manifest();
   manifest["suite_name"] = suite.name;
   manifest["suite_file"] = suite.file;
-  manifest["suite_hash"] = hash;
-  manifest["shard"] = options.shard.text();
+  manifest["suite_hash"] = cases.hash;
+  manifest["shard"] = shard.text();
   manifest["jobs"] = jobs;
   manifest["start_time"] = utc_now();
-  manifest["cases"] = cases.size();
+  manifest["cases"] = summary.cases;
   manifest["cases_in_shard"] = summary.in_shard;
   const std::int64_t experiment = db.begin_experiment(manifest);
 
   std::mutex progress_mutex;
   SweepProgress progress;
-  progress.todo = todo.size();
-  progress.skipped = summary.skipped;
-  std::atomic<std::size_t> started{0};
+  // Expected work: the shard's cases minus its finished rows (known from their stored indices).
+  const std::size_t done_in_shard = db.finished_in_shard(shard.count, shard.index, !options.retry_failed);
+  progress.todo = summary.in_shard - std::min(summary.in_shard, done_in_shard);
+  std::size_t started = 0, skipped = 0, decoded = 0;
   std::atomic<bool> interrupted{false};
   const EpisodeFunction episode = options.episode ? options.episode : EpisodeFunction(run_episode);
 
   auto run_one = [&](const SweepCase& c) {
-    if (options.stop && options.stop->load()) {
-      interrupted = true;
-      return;
-    }
-    if (started.fetch_add(1) >= options.max_episodes) {
-      interrupted = true;
-      return;
-    }
     const std::string started_at = utc_now();
     const auto e0 = Clock::now();
     EpisodeRow row;
@@ -169,7 +167,7 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
       EpisodeOptions eo;
       eo.planner = c.planner;
       eo.overrides = c.overrides;
-      eo.params = c.params;  // resolved once, at expansion; stored in the row as it ran
+      eo.params = c.params;  // resolved once, when the case was decoded; stored in the row as it ran
       eo.seed = c.seed;
       eo.wall_clock_limit_s = c.wall_clock_limit_s;
       eo.cancel = options.stop;  // a signal stops in-flight episodes at their next control step
@@ -200,15 +198,48 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
     if (options.on_progress) options.on_progress(progress);
   };
 
-  tbb::task_arena arena(jobs);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) run_one(*todo[i]);
-                      },
-                      tbb::simple_partitioner());
-  });
+  // A pipeline: one serial stage decodes the shard's next unfinished case (in index order, one at
+  // a time), the parallel stage runs it. At most 2·jobs cases exist at once.
+  std::uint64_t next = shard.index;
+  auto produce = [&](tbb::flow_control& fc) -> std::shared_ptr<const SweepCase> {
+    while (true) {
+      if (next >= cases.total) {
+        fc.stop();
+        return nullptr;
+      }
+      if ((options.stop && options.stop->load()) || started >= options.max_episodes) {
+        interrupted = true;
+        fc.stop();
+        return nullptr;
+      }
+      const std::uint64_t k = next;
+      next += shard.count;
+      auto c = std::make_shared<const SweepCase>(cases.at(k));
+      ++decoded;
+      if (done.count(c->id)) {
+        ++skipped;
+        continue;
+      }
+      ++started;
+      return c;
+    }
+  };
+  std::exception_ptr failure;
+  try {
+    tbb::task_arena arena(jobs);
+    arena.execute([&] {
+      tbb::parallel_pipeline(
+          static_cast<std::size_t>(2 * jobs),
+          tbb::make_filter<void, std::shared_ptr<const SweepCase>>(tbb::filter_mode::serial_in_order, produce) &
+              tbb::make_filter<std::shared_ptr<const SweepCase>, void>(
+                  tbb::filter_mode::parallel, [&](const std::shared_ptr<const SweepCase>& c) { run_one(*c); }));
+    });
+  } catch (...) {
+    failure = std::current_exception();  // a case that cannot be decoded (InputError): stop cleanly
+  }
 
+  summary.skipped = skipped;
+  summary.decoded = decoded;
   summary.ran = progress.done;
   summary.failed = progress.failed;
   summary.interrupted = interrupted.load();
@@ -218,7 +249,28 @@ SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, 
                      {"interrupted", summary.interrupted}, {"elapsed_s", summary.elapsed_s}});
   // Out of WAL mode: the database is one self-contained file again, readable on read-only media.
   db.finish_writing();
+  if (failure) std::rethrow_exception(failure);
   return summary;
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const Suite& suite, const SuiteCases& cases, const SuiteIdentity& identity,
+                       const std::string& db_path, const SweepOptions& options) {
+  CaseStream stream;
+  stream.total = cases.size();
+  stream.at = [&cases](std::uint64_t k) { return cases.at(k); };
+  stream.hash = identity.hash;
+  return run_stream(suite, stream, db_path, options);
+}
+
+SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, const std::string& db_path,
+                       const SweepOptions& options) {
+  CaseStream stream;
+  stream.total = cases.size();
+  stream.at = [&cases](std::uint64_t k) { return cases[static_cast<std::size_t>(k)]; };
+  stream.hash = suite_hash(cases);
+  return run_stream(suite, stream, db_path, options);
 }
 
 }  // namespace occnav

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -96,6 +97,14 @@ class EpisodeSim {
   void stop_here(const std::string& status);
   // Ends the episode with `status` without a final row (a fault outside the planner call).
   void fail(const std::string& status);
+  // The moment options.wall_clock_limit_s runs out (nullopt without a limit): run_episode opens a
+  // DeadlineScope (core/deadline.hpp) with it around plan(), so a slow solve stops inside.
+  std::optional<std::chrono::steady_clock::time_point> wall_deadline() const;
+  // True when the wall-clock limit has run out; stop_wall_clock() then ends the episode at the
+  // current control step as the control-step check does (status "error: wall-clock limit",
+  // stop reason "wall clock", the step's row kept unplanned).
+  bool wall_clock_exceeded() const;
+  void stop_wall_clock();
   // Closes the episode (stop_here("ok") first if it is still running) and returns the record
   // and metrics; the planner fields of the result are left for the caller. Call once.
   EpisodeResult finish();

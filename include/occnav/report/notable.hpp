@@ -40,4 +40,12 @@ std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& pi
                                            const std::vector<EpisodeRow>& rows, const std::string& out_dir,
                                            const EpisodeFunction& episode = {});
 
+// The same for a suite's cases computed from their index (SuiteCases): a row's case is
+// cases.at(row.case_index), used when its id matches (so a row of another suite is skipped).
+std::vector<NotableEpisode> pick_notable(const std::vector<EpisodeRow>& rows, const SuiteCases& cases,
+                                         std::size_t per_kind = 2);
+std::vector<NotableEpisode> record_notable(const std::vector<NotableEpisode>& picked, const SuiteCases& cases,
+                                           const std::vector<EpisodeRow>& rows, const std::string& out_dir,
+                                           const EpisodeFunction& episode = {});
+
 }  // namespace occnav

@@ -35,6 +35,9 @@
 //   if (rep.status == solver::SolveStatus::kBadInput) log(rep.input.describe());
 //   if (rep.usable()) apply(solver.input(/*branch*/ 0, /*k*/ 0));
 //
+// A DeadlineScope on the calling thread (core/deadline.hpp) ends solve() between two ADMM
+// iterations once its deadline passes (SolveReport::deadline_stop); without one nothing changes.
+//
 // Between control steps call solve() again with the new measured state: the previous solution,
 // shifted by SolverOptions::warm_start_shift steps, is the starting point (primal and duals).
 #pragma once
@@ -179,6 +182,9 @@ struct SolveReport {
   double solve_time_s = 0.0;    // wall time of solve(), s
   bool warm_started = false;
   bool seeded = false;          // started from seed_rollout()
+  // The thread's wall-clock deadline (core/deadline.hpp: an episode's --wall-clock-limit) passed
+  // between two ADMM iterations and the solve stopped there (status kMaxIterations).
+  bool deadline_stop = false;
   int call_index = 0;           // 0-based index of this solve() call
   int n_branches = 0;
   std::array<BranchReport, kMaxBranches> branches{};

@@ -67,6 +67,8 @@ class ResultsDb {
 
   // Case ids already stored; with `include_failed` false, failed ones are left out (re-run).
   std::set<std::string> finished_case_ids(bool include_failed = true) const;
+  // How many of them have a case index k with k mod count = index (a shard's finished cases).
+  std::size_t finished_in_shard(std::size_t count, std::size_t index, bool include_failed = true) const;
   // Stores one episode in its own transaction (replacing an earlier row of the same case).
   // Thread-safe.
   void insert(const EpisodeRow& row);

@@ -39,8 +39,8 @@ inline constexpr std::uint64_t kMaxGeneratedScenes = 100000;
 inline constexpr std::uint64_t kMaxSuiteSeeds = 100000;
 inline constexpr std::size_t kMaxGridKeys = 8;
 inline constexpr std::size_t kMaxGridValues = 1000;   // per key
-// Every case is expanded and held in memory (about 2 kB each, ~60 µs each to resolve and hash):
-// 100000 cases stay near 200 MB and a few seconds.
+// expand_suite holds every case in memory (about 2 kB each, ~60 µs each to resolve and hash):
+// 100000 cases stay near 200 MB and a few seconds. Sweeps do not expand (SuiteCases, run_sweep).
 inline constexpr std::uint64_t kMaxSuiteCases = 100000;
 
 struct ScenarioSource {
@@ -108,6 +108,11 @@ class SuiteCases {
   explicit SuiteCases(const Suite& suite);
   std::uint64_t size() const { return total_; }
   SweepCase at(std::uint64_t index) const;
+  // The scenario of case `index` alone (no parameters resolved): cheap for cases in index order.
+  std::shared_ptr<const Scenario> scenario_at(std::uint64_t index) const;
+  const Suite& suite() const { return suite_; }
+  // The description hashed by identify_suite for suites above kMaxResolvedSuiteCases.
+  std::string description_text() const;
 
  private:
   struct Scene {
@@ -123,6 +128,30 @@ class SuiteCases {
   mutable Scene cached_;
 };
 
+// A suite's identity and the check of its cases before a sweep runs, without holding them.
+// Up to kMaxResolvedSuiteCases cases (every suite the eager expansion ever accepted), every case is
+// resolved once in order: the hash is suite_hash() of the ids (the same value as before, so
+// existing databases and baselines keep matching), computed streaming, and a bad parameter
+// anywhere or two cases of one configuration are an InputError before anything runs. Larger
+// suites are identified by the hash of their description (SuiteCases::description_text: scene
+// sources by content, planners with their defaults, seeds, grid, fixed parameters), and checked
+// structurally (repeated scenes, grid values that parse to the same value, and one case for each
+// scene source, planner and grid value resolved); a combination of grid values that fails only
+// together (a step count above the horizon) is then found when its case runs and stored as a
+// failed case with the error. `progress(done, total)` is called every 1000 resolved cases;
+// returning false stops by throwing ExpansionStopped.
+inline constexpr std::uint64_t kMaxResolvedSuiteCases = kMaxSuiteCases;
+struct SuiteIdentity {
+  std::string hash;
+  bool every_case_resolved = false;  // the first regime
+  std::uint64_t resolved = 0;        // cases resolved to check the suite
+};
+struct ExpansionStopped : std::runtime_error {
+  ExpansionStopped() : std::runtime_error("suite expansion stopped") {}
+};
+SuiteIdentity identify_suite(const SuiteCases& cases,
+                             const std::function<bool(std::uint64_t, std::uint64_t)>& progress = {});
+
 // Loads a suite file; scenario file paths are resolved relative to the suite's folder.
 Suite load_suite_file(const std::string& path);
 Suite load_suite_text(const std::string& yaml_text, const std::string& file_name);
@@ -134,9 +163,6 @@ Suite load_suite_text(const std::string& yaml_text, const std::string& file_name
 std::vector<SweepCase> expand_suite(const Suite& suite);
 // The same, calling `progress(cases done, total)` every 1000 cases; when it returns false the
 // expansion stops by throwing ExpansionStopped (a signal arrived).
-struct ExpansionStopped : std::runtime_error {
-  ExpansionStopped() : std::runtime_error("suite expansion stopped") {}
-};
 std::vector<SweepCase> expand_suite(const Suite& suite,
                                     const std::function<bool(std::size_t, std::size_t)>& progress);
 

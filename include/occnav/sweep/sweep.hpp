@@ -61,6 +61,7 @@ struct SweepSummary {
   std::size_t skipped = 0;      // already finished
   std::size_t ran = 0;
   std::size_t failed = 0;
+  std::size_t decoded = 0;      // cases this run computed from their index (run or skipped)
   bool interrupted = false;
   double elapsed_s = 0.0;
   std::string db_path;
@@ -74,7 +75,16 @@ nlohmann::json sweep_manifest();
 EpisodeRow make_row(const SweepCase& c, const EpisodeResult& r, double wall_s, const std::string& started_at);
 EpisodeRow make_failed_row(const SweepCase& c, const std::string& reason, double wall_s, const std::string& started_at);
 
-// Runs the cases of `suite` (already expanded) into the database at `db_path`.
+// Runs the cases of `suite` into the database at `db_path`, without holding them: the shard's
+// case indices are walked in order (I, I + N, ...), each decoded by SuiteCases::at when its turn
+// comes and skipped when the database has it, and at most 2·jobs cases exist at once, so memory
+// does not grow with the suite (the finished ids read from the database aside). `identity` is
+// identify_suite(cases). A case that cannot be decoded (a grid combination refused, possible only
+// above kMaxResolvedSuiteCases) ends the sweep with its InputError after the episodes in flight;
+// what was stored stays, and the database is closed as after an interruption.
+SweepSummary run_sweep(const Suite& suite, const SuiteCases& cases, const SuiteIdentity& identity,
+                       const std::string& db_path, const SweepOptions& options);
+// The same over cases already expanded (expand_suite), identified by suite_hash(cases).
 SweepSummary run_sweep(const Suite& suite, const std::vector<SweepCase>& cases, const std::string& db_path,
                        const SweepOptions& options);
 
