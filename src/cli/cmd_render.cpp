@@ -65,11 +65,6 @@ struct LoadedEpisode {
   std::string label;
 };
 
-EventKind event_kind(const std::string& s, const fs::path& file) {
-  if (const auto k = event_kind_from(s)) return *k;
-  throw InputError("unknown event kind '" + s + "' in '" + file.string() + "'");
-}
-
 // trace.csv columns t, v_lon, v_lat (by header name).
 std::vector<TraceRow> read_trace_velocities(const fs::path& file) {
   std::ifstream in(file);
@@ -119,34 +114,9 @@ LoadedEpisode load_episode(const fs::path& dir, const std::string& scenario_over
   }
   e.scenario = load_scenario_file(scenario_file);
   const std::string result_file = (dir / "result.json").string();
-  try {
-    // The episode must be of this scenario: a result of another one would be drawn on the
-    // wrong obstacles (and its obstacle indices could point past this scenario's).
-    const std::string recorded = result.at("scenario").at("name").get<std::string>();
-    if (recorded != e.scenario.name)
-      throw InputError("'" + result_file + "' is an episode of scenario '" + recorded + "', but the scenario file '" +
-                       scenario_file + "' is '" + e.scenario.name + "'; give the matching --scenario");
-    if (result.at("scenario").contains("obstacles") &&
-        result.at("scenario").at("obstacles").get<std::size_t>() != e.scenario.obstacles.size())
-      throw InputError("'" + result_file + "' records " + result.at("scenario").at("obstacles").dump() +
-                       " obstacles, but the scenario file '" + scenario_file + "' has " +
-                       std::to_string(e.scenario.obstacles.size()) + "; give the matching --scenario");
-    e.label = result.value("/planner/paper_name"_json_pointer, std::string());
-    if (e.label.empty()) e.label = result.value("/planner/name"_json_pointer, dir.filename().string());
-    for (const json& je : result.value("events", json::array())) {
-      EpisodeEvent ev;
-      ev.t = je.at("t").get<double>();
-      ev.kind = event_kind(je.at("kind").get<std::string>(), dir / "result.json");
-      ev.obstacle = je.value("obstacle", -1);
-      if (ev.obstacle < -1 || ev.obstacle >= static_cast<int>(e.scenario.obstacles.size()))
-        throw InputError("'" + result_file + "': event obstacle index " + std::to_string(ev.obstacle) +
-                         " is not an obstacle of the scenario");
-      ev.detail = je.value("detail", std::string());
-      e.record.events.push_back(ev);
-    }
-  } catch (const json::exception& ex) {
-    throw InputError("'" + result_file + "' is malformed: " + ex.what());
-  }
+  ResultForDrawing drawn = result_for_drawing(result, e.scenario, result_file, scenario_file, dir.filename().string());
+  e.label = std::move(drawn.label);
+  e.record.events = std::move(drawn.events);
   if (need_steps) {
     const std::string steps_file = (dir / "steps.json").string();
     if (!fs::exists(dir / "steps.json"))

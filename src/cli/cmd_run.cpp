@@ -1,6 +1,7 @@
 // `occnav run SCENARIO --planner NAME [--set planner.KEY=VALUE]... [--seed N] [--out DIR] [--force]`
 // Runs one episode and writes result.json, trace.csv and steps.json into DIR. Every input is
-// checked before anything is written; a collision is a result (exit 0).
+// checked before anything is written; a collision is a result (exit 0), unless a format 2 scene
+// declares `expect: {collision: false}` (or success) and the episode did otherwise (exit 1).
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "signals.hpp"
 #include "commands.hpp"
 #include "output_staging.hpp"
+#include "occnav/episode/expectations.hpp"
 #include "occnav/episode/result_io.hpp"
 #include "occnav/planners/registry.hpp"
 #include "occnav/render/snapshot.hpp"
@@ -91,7 +93,12 @@ int run(const RunOptions& o) {
                 << " (" << f.reason << ")\n";
   }
   std::cout << summary_line(result) << " -> " << out << "\n";
-  return 0;
+  // A format 2 scene's `expect:` is a gate: a declared outcome that did not happen is exit 1 (the
+  // output is written all the same; result.json's "expect" says the same).
+  const std::vector<std::string> failures = expectation_failures(scenario, result);
+  for (const std::string& f : failures)
+    std::cerr << "occnav: " << o.scenario << ": expectation not met: " << f << "\n";
+  return failures.empty() ? 0 : 1;
 }
 
 }  // namespace

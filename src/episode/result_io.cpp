@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "occnav/episode/expectations.hpp"
 #include "occnav/planners/registry.hpp"
 
 namespace occnav {
@@ -191,7 +192,7 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
     if (!ec) file = abs.lexically_normal().string();
   }
   const SimSpec& sim = scenario.sim;
-  return {{"status", r.status},
+  json out = {{"status", r.status},
           {"scenario",
            {{"name", r.scenario_name}, {"file", file}, {"seed", r.seed},
             {"scenario_seed", scenario.seed}, {"obstacles", scenario.obstacles.size()}}},
@@ -204,6 +205,17 @@ json result_to_json(const EpisodeResult& r, const Scenario& scenario) {
           {"metrics", metrics},
           {"events", events},
           {"build", build_info()}};
+  // A format 2 scene's declared outcome and whether this episode met it (only when declared).
+  if (declares_expectations(scenario)) {
+    json e = json::object();
+    if (scenario.expect.collision) e["collision"] = *scenario.expect.collision;
+    if (scenario.expect.success) e["success"] = *scenario.expect.success;
+    const std::vector<std::string> failures = expectation_failures(scenario, r);
+    e["met"] = failures.empty();
+    e["failures"] = failures;
+    out["expect"] = e;
+  }
+  return out;
 }
 
 std::string trace_to_csv(const EpisodeRecord& record) {
@@ -314,6 +326,44 @@ void install_file_atomic(const std::string& from, const std::string& to) {
   std::stringstream ss;
   ss << in.rdbuf();
   write_file_atomic(to, ss.str());
+}
+
+ResultForDrawing result_for_drawing(const json& result, const Scenario& scenario, const std::string& file,
+                                    const std::string& scenario_file, const std::string& fallback_label) {
+  ResultForDrawing out;
+  try {
+    if (!result.is_object()) throw InputError("'" + file + "' is not a JSON object");
+    // The episode must be of this scenario: a result of another one would be drawn on the
+    // wrong obstacles (and its obstacle indices could point past this scenario's).
+    const std::string recorded = result.at("scenario").at("name").get<std::string>();
+    if (recorded != scenario.name)
+      throw InputError("'" + file + "' is an episode of scenario '" + recorded + "', but the scenario file '" +
+                       scenario_file + "' is '" + scenario.name + "'; give the matching --scenario");
+    if (result.at("scenario").contains("obstacles") &&
+        result.at("scenario").at("obstacles").get<std::size_t>() != scenario.obstacles.size())
+      throw InputError("'" + file + "' records " + result.at("scenario").at("obstacles").dump() +
+                       " obstacles, but the scenario file '" + scenario_file + "' has " +
+                       std::to_string(scenario.obstacles.size()) + "; give the matching --scenario");
+    out.label = result.value("/planner/paper_name"_json_pointer, std::string());
+    if (out.label.empty()) out.label = result.value("/planner/name"_json_pointer, fallback_label);
+    for (const json& je : result.value("events", json::array())) {
+      EpisodeEvent ev;
+      ev.t = je.at("t").get<double>();
+      const std::string kind = je.at("kind").get<std::string>();
+      const auto k = event_kind_from(kind);
+      if (!k) throw InputError("unknown event kind '" + kind + "' in '" + file + "'");
+      ev.kind = *k;
+      ev.obstacle = je.value("obstacle", -1);
+      if (ev.obstacle < -1 || ev.obstacle >= static_cast<int>(scenario.obstacles.size()))
+        throw InputError("'" + file + "': event obstacle index " + std::to_string(ev.obstacle) +
+                         " is not an obstacle of the scenario");
+      ev.detail = je.value("detail", std::string());
+      out.events.push_back(ev);
+    }
+  } catch (const json::exception& ex) {
+    throw InputError("'" + file + "' is malformed: " + ex.what());
+  }
+  return out;
 }
 
 }  // namespace occnav

@@ -191,20 +191,20 @@ void ScenarioReader::read_obstacles_v2(const YamlValue& list, Scenario& s) {
       motion->expect_map();
       const std::string kind = kind_of(*this, *motion);
       if (kind == "lateral") {
-        motion->check_keys({"kind", "velocity", "travel"});
+        motion->check_keys({"kind", "velocity", "travel", "profile", "pause"});
         LateralMotion m;
         number(*motion, "velocity", m.velocity);
         number(*motion, "travel", m.travel);
         o.motion = m;
       } else if (kind == "velocity") {
-        motion->check_keys({"kind", "velocity", "duration"});
+        motion->check_keys({"kind", "velocity", "duration", "profile", "pause"});
         PathMotion m;
         m.kind = PathMotion::Kind::kVelocity;
         m.velocity = pair(motion->require("velocity"));
         number(*motion, "duration", m.duration);
         o.path = m;
       } else if (kind == "trajectory") {
-        motion->check_keys({"kind", "times", "points", "heading_deg"});
+        motion->check_keys({"kind", "times", "points", "heading_deg", "profile", "pause"});
         PathMotion m;
         m.kind = PathMotion::Kind::kTrajectory;
         const YamlValue times = motion->require("times");
@@ -233,6 +233,37 @@ void ScenarioReader::read_obstacles_v2(const YamlValue& list, Scenario& s) {
         o.path = std::move(m);
       } else {
         motion->require("kind").fail("unknown motion kind '" + kind + "': use lateral, velocity or trajectory");
+      }
+      // Timing: a speed profile, or a pause as its shorthand (ranges: check_scenario).
+      if (auto prof = motion->find("profile")) {
+        if (motion->find("pause")) prof->fail("give either 'profile' or 'pause', not both");
+        remember(*prof);
+        prof->expect_map();
+        prof->check_keys({"times", "scale"});
+        SpeedProfile p;
+        const YamlValue times = prof->require("times"), scale = prof->require("scale");
+        remember(times);
+        remember(scale);
+        p.times = times.as_double_list({}, kMaxPathPoints);
+        p.scale = scale.as_double_list({}, kMaxPathPoints);
+        for (const YamlValue* values : {&times, &scale})  // each value's place, for range errors
+          for (const auto& e : values->elements(0, kMaxPathPoints)) remember(e);
+        if (p.times.empty()) times.fail("needs at least one time, got " + times.text());
+        if (p.scale.size() != p.times.size())
+          scale.fail("needs one scale per time (" + std::to_string(p.times.size()) + "), got " +
+                     std::to_string(p.scale.size()));
+        o.profile = std::move(p);
+      } else if (auto pause = motion->find("pause")) {
+        remember(*pause);
+        pause->expect_map();
+        pause->check_keys({"at", "duration"});
+        const double at = number(pause->require("at")), dur = number(pause->require("duration"));
+        SpeedProfile p;
+        if (at > 0.0) p.times = {0.0, at, at + dur}, p.scale = {1.0, 0.0, 1.0};
+        else p.times = {0.0, dur}, p.scale = {0.0, 1.0};
+        if (!(at >= 0.0)) pause->require("at").fail("must be >= 0 s (from the trigger), got " + pause->require("at").text());
+        if (!(dur > 0.0)) pause->require("duration").fail("must be > 0 s, got " + pause->require("duration").text());
+        o.profile = std::move(p);
       }
     }
     if (!has_center) {

@@ -108,10 +108,12 @@ void ScenarioReader::read_robot(const YamlValue& robot, RobotSpec& r, int format
   const YamlValue start = robot.require("start");
   remember(start);
   start.expect_map();
-  start.check_keys({"x", "y", "theta_deg"});
+  if (format == 2) start.check_keys({"x", "y", "theta_deg", "speed"});
+  else start.check_keys({"x", "y", "theta_deg"});
   r.start.p = {number(start.require("x")), number(start.require("y"))};
   r.start.theta = 0.0;
   angle(start, "theta_deg", r.start.theta);
+  number(start, "speed", r.start_speed);
 
   const YamlValue goal = robot.require("goal");
   remember(goal);
@@ -290,12 +292,21 @@ void write_obstacle_v2(std::ostringstream& y, const Scenario& s, const ObstacleS
         << "}\n";
       break;
   }
+  std::string profile;  // ", profile: {...}" of the motion, or ""
+  if (o.profile) {
+    profile = ", profile: {times: [";
+    for (std::size_t k = 0; k < o.profile->times.size(); ++k) profile += (k ? ", " : "") + num(o.profile->times[k]);
+    profile += "], scale: [";
+    for (std::size_t k = 0; k < o.profile->scale.size(); ++k) profile += (k ? ", " : "") + num(o.profile->scale[k]);
+    profile += "]}";
+  }
   if (o.motion) {
-    y << "    motion: {kind: lateral, velocity: " << num(o.motion->velocity) << ", travel: " << num(o.motion->travel) << "}\n";
+    y << "    motion: {kind: lateral, velocity: " << num(o.motion->velocity) << ", travel: " << num(o.motion->travel)
+      << profile << "}\n";
   } else if (o.path && o.path->kind == PathMotion::Kind::kVelocity) {
     y << "    motion: {kind: velocity, velocity: " << vec(o.path->velocity);
     if (!std::isinf(o.path->duration)) y << ", duration: " << num(o.path->duration);
-    y << "}\n";
+    y << profile << "}\n";
   } else if (trajectory) {
     const PathMotion& m = *o.path;
     y << "    motion:\n      kind: trajectory\n      times: [";
@@ -306,6 +317,7 @@ void write_obstacle_v2(std::ostringstream& y, const Scenario& s, const ObstacleS
       for (std::size_t k = 0; k < m.headings.size(); ++k) y << (k ? ", " : "") << degrees(m.headings[k]);
       y << "]\n";
     }
+    if (!profile.empty()) y << "      " << profile.substr(2) << "\n";
   }
   if (o.shared_trigger >= 0) y << "    trigger: " << quoted(s.triggers[static_cast<std::size_t>(o.shared_trigger)].name) << "\n";
   else if (o.trigger) y << "    trigger: " << trigger_v2(*o.trigger) << "\n";
@@ -358,7 +370,9 @@ std::string scenario_to_yaml(const Scenario& s) {
   y << "  max_decel: " << num(r.max_decel) << "\n";
   y << "  v_ref: " << num(r.v_ref) << "\n";
   y << "  start: {x: " << num(r.start.p.x) << ", y: " << num(r.start.p.y) << ", theta_deg: "
-    << degrees(r.start.theta) << "}\n";
+    << degrees(r.start.theta);
+  if (s.format == 2 && r.start_speed != 0.0) y << ", speed: " << num(r.start_speed);
+  y << "}\n";
   if (s.format == 2) write_goal_v2(y, r);
   else y << "  goal: {x: " << num(r.goal.x) << ", y: " << num(r.goal.y) << "}\n";
   y << "  goal_tolerance: " << num(r.goal_tolerance) << "\n";

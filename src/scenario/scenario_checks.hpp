@@ -28,6 +28,7 @@ inline constexpr double kMaxObstacleSnapshots = 2e7;
 inline constexpr double kMaxSpeed = 100.0;          // any speed limit, m/s
 inline constexpr double kMaxAccel = 100.0;          // any acceleration limit, m/s²
 inline constexpr double kMaxObstacleSpeed = 50.0;   // |lateral velocity| of a mover, m/s
+inline constexpr double kMaxProfileScale = 10.0;    // largest factor of a format 2 speed profile
 inline constexpr std::size_t kMaxNameLength = 256;  // bytes
 inline constexpr std::size_t kMaxParamList = 100000;
 inline constexpr std::size_t kMaxParamString = 4096;

@@ -1,4 +1,5 @@
 // The rules of a valid Scenario (ranges, limits, cross-field checks), in one place.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -134,6 +135,31 @@ void check_format2_obstacle(const Checker& c, const std::string& key, const Obst
       if (k > 0 && sh.points[k] == sh.points[k - 1]) c.fail(pk, "repeats the previous point (a segment of zero length), got " + c.shown(pk, "it"));
     }
   }
+  if (o.profile) {
+    const SpeedProfile& p = *o.profile;
+    const std::string pk = key + ".motion.profile";
+    for (std::size_t k = 0; k < p.times.size(); ++k) {
+      c.number(pk + ".times[" + std::to_string(k) + "]", p.times[k], NumberRange::non_negative(kMaxTimeLimit, "s"));
+      c.number(pk + ".scale[" + std::to_string(k) + "]", p.scale[k],
+               NumberRange::closed(0.0, kMaxProfileScale, "(a factor on the motion's speed)"));
+    }
+    if (p.times.front() != 0.0)
+      c.fail(pk + ".times", "must start at 0 (times count from the trigger), got " +
+                                c.shown(pk + ".times", format_number(p.times.front())));
+    for (std::size_t k = 1; k < p.times.size(); ++k)
+      if (!(p.times[k] > p.times[k - 1])) c.fail(pk + ".times", "must increase strictly, got " + c.shown(pk + ".times", "them"));
+    // The fastest moment stays within the obstacle speed limit.
+    const double peak = *std::max_element(p.scale.begin(), p.scale.end());
+    double speed = 0.0;
+    if (o.motion) speed = std::abs(o.motion->velocity);
+    else if (o.path && o.path->kind == PathMotion::Kind::kVelocity) speed = norm(o.path->velocity);
+    else if (o.path)
+      for (std::size_t k = 1; k < o.path->times.size(); ++k)
+        speed = std::max(speed, distance(o.path->points[k], o.path->points[k - 1]) / (o.path->times[k] - o.path->times[k - 1]));
+    if (speed * peak > kMaxObstacleSpeed)
+      c.fail(pk + ".scale", "makes the mover " + format_number(speed * peak) + " m/s fast, above the limit of " +
+                                format_number(kMaxObstacleSpeed) + " m/s, got " + c.shown(pk + ".scale", "it"));
+  }
   if (!o.path) return;
   const PathMotion& m = *o.path;
   if (m.kind == PathMotion::Kind::kVelocity) {
@@ -197,6 +223,9 @@ void check_scenario(const Scenario& s, const OriginMap* origins) {
   c.number("robot.max_decel", r.max_decel, NumberRange::positive(kMaxAccel, "m/s^2"));
   c.number("robot.v_ref", r.v_ref, NumberRange::positive(r.max_speed, "m/s (at most max_speed)"));
   c.number("robot.goal_tolerance", r.goal_tolerance, NumberRange::positive(kMaxSize, "m"));
+  if (r.start_speed != 0.0)
+    c.number("robot.start.speed", r.start_speed,
+             NumberRange::closed(std::min(0.0, r.min_speed), r.max_speed, "m/s (from min_speed to max_speed)"));
   const NumberRange coord = NumberRange::magnitude(kMaxCoordinate, "m");
   c.number("robot.start.x", r.start.p.x, coord);
   c.number("robot.start.y", r.start.p.y, coord);

@@ -19,14 +19,17 @@ double sinc(double x) {
 
 }  // namespace
 
-AckermannVehicle::AckermannVehicle(const RobotSpec& spec) : spec_(spec) { reset(spec.start); }
+AckermannVehicle::AckermannVehicle(const RobotSpec& spec) : spec_(spec) { reset(spec.start, spec.start_speed); }
 
-void AckermannVehicle::reset(const Pose& pose) {
+void AckermannVehicle::reset(const Pose& pose, double speed) {
   state_ = VehicleState{};
   state_.pose = pose;
   // The footprint centre sits half a wheelbase ahead of the rear axle.
   state_.rear_axle = {pose.p - unit(pose.theta) * (0.5 * spec_.wheelbase), pose.theta};
-  v_target_ = 0.0;
+  // Rolling straight at `speed` (format 2 start.speed), wheels straight: held until commanded.
+  state_.v = speed;
+  state_.velocity = unit(pose.theta) * speed;
+  v_target_ = speed;
   steer_target_ = 0.0;
 }
 

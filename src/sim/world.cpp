@@ -298,28 +298,34 @@ struct World::Impl {
     ObstacleState& st = obstacles[static_cast<std::size_t>(i)];
     const ObstacleSpec& spec = scenario.obstacles[static_cast<std::size_t>(i)];
     if (!st.triggered) return;
+    // Time since the trigger, warped by a format 2 speed profile (SpeedProfile: the motion at
+    // τ(t), its velocity times the scale in force; a pause is a scale of 0).
+    const double since = t - st.t_trigger;
+    const double tau = spec.profile ? spec.profile->warp(since) : since;
+    const double scale = spec.profile ? spec.profile->scale_at(since) : 1.0;
     if (spec.path) {
       const PathMotion& pm = *spec.path;
-      const double tau = t - st.t_trigger;
       if (pm.kind == PathMotion::Kind::kVelocity) {
         const double tc = std::min(tau, pm.duration);
         st.pose.p = spec.box.c + pm.velocity * tc;
-        st.vel = pm.velocity;
-        st.moving = tau < pm.duration && squared_norm(pm.velocity) > 0.0;
+        st.vel = pm.velocity * scale;
+        st.moving = tau < pm.duration && squared_norm(pm.velocity) > 0.0 && scale > 0.0;
       } else {
         trajectory_at(pm, tau, spec.box.yaw, st.pose.p, st.vel, st.pose.theta, st.moving);
+        st.vel = st.vel * scale;
+        st.moving = st.moving && scale > 0.0;
       }
       return;
     }
     const LateralMotion& m = *spec.motion;
     const double speed = std::abs(m.velocity);
-    const double travelled = speed * (t - st.t_trigger);
+    const double travelled = speed * tau;
     const double dist = std::min(travelled, m.travel);
     st.displacement = std::copysign(dist, m.velocity);
-    st.moving = speed > 0.0 && travelled < m.travel;
+    st.moving = speed > 0.0 && travelled < m.travel && scale > 0.0;
     if (v2[static_cast<std::size_t>(i)]) {
       st.pose.p = spec.box.c + st.lateral * st.displacement;
-      st.vel = st.lateral * m.velocity;
+      st.vel = st.lateral * (m.velocity * scale);
     }
   }
 

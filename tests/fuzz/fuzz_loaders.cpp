@@ -1,8 +1,11 @@
 // libFuzzer target for the strict loaders: the first byte picks the reader, the rest is the file
-// text. Below 0x80: even a scenario, odd a suite. From 0x80, by the byte mod 3: a steps.json
-// (steps_from_json: format version, shapes, number bounds), a baseline JSON (validate_baseline and
-// baseline_rules), or the `planner_params` section of a suite over cmpc and the tracker (the
-// names and keys it may hold, parameter values and their relations when expanded). Bad input must end in an InputError; anything else
+// text. Below 0x80: even a scenario, odd a suite. From 0xC0, a result.json read as `occnav
+// render` reads it (result_for_drawing, on a fixed two-obstacle scenario: its name and obstacle
+// count, the label, every event's kind, time and obstacle index). From 0x80 to 0xBF, by the byte
+// mod 3: a steps.json (steps_from_json: format version, shapes, number bounds), a baseline JSON
+// (validate_baseline and baseline_rules), or the `planner_params` section of a suite over cmpc and
+// the tracker (the names and keys it may hold, parameter values and their relations when
+// expanded). Bad input must end in an InputError; anything else
 // escaping (another exception type, a crash, a sanitizer report, a hang) is a finding. A suite
 // that loads and generates at most a few scenes is also expanded (expand_suite: the generators
 // with the fuzzed parameters, planner parameter resolution, case ids), so the generators'
@@ -24,6 +27,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool suite = (data[0] & 1u) != 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
+    if (data[0] >= 0xC0) {
+      static const occnav::Scenario scenario = occnav::load_scenario_text(
+          "name: fuzz\nrobot:\n  start: {x: 0, y: 0, theta_deg: 0}\n  goal: {x: 10, y: 0}\nobstacles:\n"
+          "  - {name: A, center: [5, 2]}\n  - {name: B, center: [5, -2], motion: {trigger_distance: 2, velocity: 0.8, "
+          "travel: 2}}\n",
+          "/fuzz/scenario.yaml");
+      const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+      if (j.is_discarded()) return 0;
+      (void)occnav::result_for_drawing(j, scenario, "/fuzz/result.json", "/fuzz/scenario.yaml", "fallback");
+      return 0;
+    }
     if (data[0] >= 0x80) {
       const int mode = data[0] % 3;
       if (mode == 2) {

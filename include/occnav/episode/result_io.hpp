@@ -32,4 +32,15 @@ void write_file_atomic(const std::string& path, const std::string& content);
 // `to` is either its old content or the complete new one, never a partial file.
 void install_file_atomic(const std::string& from, const std::string& to);
 
+// What `occnav render` reads of a result.json to draw it on `scenario`: the legend label
+// (planner.paper_name, else planner.name, else `fallback_label`) and the events. The result must
+// be of that scenario (its name and obstacle count) and every event's kind and obstacle index
+// valid; InputError naming `file` (and `scenario_file`) otherwise, never another exception.
+struct ResultForDrawing {
+  std::string label;
+  std::vector<EpisodeEvent> events;
+};
+ResultForDrawing result_for_drawing(const nlohmann::json& result, const Scenario& scenario, const std::string& file,
+                                    const std::string& scenario_file, const std::string& fallback_label);
+
 }  // namespace occnav

@@ -42,7 +42,8 @@ struct RobotSpec {
   double max_accel = 2.0;         // acceleration limit, m/s²
   double max_decel = 4.0;         // braking limit (positive number), m/s²
   double v_ref = 1.8;             // reference speed, m/s (paper: 1.8)
-  Pose start;                     // start pose (at rest)
+  Pose start;                     // start pose (at rest unless start_speed)
+  double start_speed = 0.0;       // format 2 `start.speed`: initial speed along the start heading, m/s
   Vec2 goal;                      // goal position, m (the planners' target; a region's centre)
   double goal_tolerance = 0.5;    // success radius around the goal, m (point goals)
   // Format 2: a goal region the car's centre must reach (replaces the tolerance circle), with an
@@ -118,6 +119,18 @@ struct PathMotion {
   std::vector<double> headings;    // kTrajectory: yaw at each point, rad (empty: yaw unchanged)
 };
 
+// Format 2 `motion.profile` (or `motion.pause`): the motion's speed times scale[k] from times[k]
+// (s after the trigger; times[0] = 0, strictly increasing) until the next time, the last scale
+// held for good; a pause is a scale of 0. The mover follows its motion at the warped time
+// τ(t) = ∫₀ᵗ scale(u) du, so every motion kind keeps its path and only its timing changes.
+struct SpeedProfile {
+  std::vector<double> times;
+  std::vector<double> scale;
+  // τ(t) for t ≥ 0 (t < 0: 0), and the scale in force at t.
+  double warp(double t) const;
+  double scale_at(double t) const;
+};
+
 struct ObstacleSpec {
   std::string name;
   OrientedBox box;                       // centre, full size, yaw (non-box shapes: origin, bounds' size, yaw)
@@ -128,6 +141,7 @@ struct ObstacleSpec {
   std::optional<PathMotion> path;        // constant velocity or trajectory
   std::optional<TriggerSpec> trigger;    // own trigger (replaces motion->trigger_distance)
   int shared_trigger = -1;               // index into Scenario::triggers, or -1
+  std::optional<SpeedProfile> profile;   // timing of the motion (any kind)
 
   bool is_mover() const { return motion.has_value() || path.has_value(); }
 };

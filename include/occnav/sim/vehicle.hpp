@@ -24,8 +24,8 @@ struct VehicleState {
 class AckermannVehicle {
  public:
   explicit AckermannVehicle(const RobotSpec& spec);
-  // Places the car at rest with its footprint centre at `pose`.
-  void reset(const Pose& pose);
+  // Places the car with its footprint centre at `pose`: at rest, or rolling straight ahead at `speed` (m/s; format 2's start.speed).
+  void reset(const Pose& pose, double speed = 0.0);
   // Sets the command: target speed from v, target steering from ω (both saturated at the limits).
   // δ comes from the commanded v (the curvature ω/v the planner asked for), not the current speed.
   void set_command(double v_cmd, double omega_cmd);
