@@ -43,7 +43,8 @@ TEST(SpeedProfile, PauseHoldsAVelocityMoverThenResumes) {
     EXPECT_NEAR(w.obstacle_pose(0).p.x, 10.0 + tau, 1e-9) << tp;
     EXPECT_NEAR(w.obstacle_pose(0).p.y, 5.0, 1e-12);
     const bool paused = t_now >= 1.0 && t_now < 3.0;
-    EXPECT_EQ(w.obstacle_velocity(0), paused ? Vec2{} : Vec2{1.0, 0.0}) << tp;  // what planners observe
+    const Vec2 expected = paused ? Vec2{} : Vec2{1.0, 0.0};  // what planners observe
+    EXPECT_EQ(w.obstacle_velocity(0), expected) << tp;
   }
 }
 
@@ -74,7 +75,7 @@ TEST(SpeedProfile, ProfileScalesALateralMoverUntilItsTravel) {
   run_to(v, t0 + 3.0);
   EXPECT_NEAR(v.obstacle_velocity(0).y, 0.8, 1e-12);
   run_to(v, t0 + 5.0);
-  EXPECT_EQ(v.obstacle_velocity(0), Vec2{});
+  EXPECT_EQ(v.obstacle_velocity(0), (Vec2{}));
 }
 
 TEST(SpeedProfile, TrajectoryAtHalfSpeed) {
@@ -91,7 +92,7 @@ TEST(SpeedProfile, TrajectoryAtHalfSpeed) {
   EXPECT_NEAR(w.obstacle_velocity(0).y, -1.0, 1e-12);  // the segment's −2 m/s at half speed
   run_to(w, t0 + 4.5);
   EXPECT_NEAR(w.obstacle_pose(0).p.y, 1.0, 1e-12);
-  EXPECT_EQ(w.obstacle_velocity(0), Vec2{});
+  EXPECT_EQ(w.obstacle_velocity(0), (Vec2{}));
 }
 
 TEST(SpeedProfile, WarpByHand) {
