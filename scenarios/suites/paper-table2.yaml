@@ -14,15 +14,6 @@ scenarios:
       count: 100
       first_seed: 1
       params: {length: 36, pairs: 2, speed_min: 0.6, speed_max: 1.0, trigger: 2.0, block: 1.5}
-  # 20 obstacle-dense scenes of the paper's Fig. 3 kind (reproduce --quick keeps the first 10): rows
-  # of 1.5 m blocks on both sides of a 3-6 m lane in a walled street, occluders jutting into the
-  # lane hiding movers that cross it once the robot is within 2 m, the rows entered at about 8 s
-  # (include/occnav/scenegen/dense_generator.hpp). The report judges the paper's claims on each
-  # family apart.
-  - generate:
-      family: dense
-      count: 20
-      first_seed: 1
 seeds: [1]
 grid:
   planner.consensus_steps: [0, 4, 8, 20]

@@ -303,10 +303,9 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   }
   r += "\n\nThe paper's numbers come from one Gazebo scenario and are quoted from its Tables I and II. Ours come from "
        "the paper-like scenario `scenarios/paper.yaml` (one episode per row, plain values, directly comparable) and "
-       "from generated scenes (`occnav generate --family NAME`; the suites use two families: `crossing`, a route past "
-       "occluder/mover pairs on alternate sides with room to swing out, and `dense`, the paper's obstacle-dense kind "
-       "of Fig. 3, rows of blocks on both sides of a 3-6 m lane with occluders hiding movers that start within 2 m; "
-       "placement, offsets, speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
+       "from generated scenes (`occnav generate --family NAME`; the suites use the `crossing` family, the paper's kind "
+       "of scene: a route past occluder/mover pairs on alternate sides with room to swing out, placement, offsets, "
+       "speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
        "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, docs/DESIGN.md §4).\n\n";
 
   for (const auto& part : parts) {

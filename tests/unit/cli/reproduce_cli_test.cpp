@@ -33,7 +33,7 @@ TEST_F(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
   const auto r = testing::run_occnav({"reproduce", "--quick", "--scenes", "2", "--out", out.string(), "--quiet"}, dir_);
   ASSERT_EQ(r.code(), 0) << r.text;
 
-  for (const char* table : {"table1-paper", "table1-crossing", "table1-dense", "table2-paper", "table2-crossing", "table2-dense"})
+  for (const char* table : {"table1-paper", "table1-crossing", "table2-paper", "table2-crossing"})
     for (const char* ext : {"md", "csv", "tex", "json"})
       EXPECT_TRUE(fs::is_regular_file(out / (std::string(table) + "." + ext))) << table << "." << ext;
   EXPECT_TRUE(fs::is_regular_file(out / "sweeps" / "table1-quick.db"));
@@ -48,14 +48,14 @@ TEST_F(ReproduceCli, SmallRunWritesEveryTableAndTheReport) {
   const auto t2 = nlohmann::json::parse(read_all(out / "table2-crossing.json"));
   ASSERT_EQ(t2["rows"].size(), 4u);
 
-  // The paper scene, 2 crossing and 2 dense scenes: 5 planners × 5 scenes + 4 lengths × 5 scenes =
-  // 45 episodes, none failed (the paper-literal part is not run with --quick).
-  EXPECT_NE(r.text.find("45 episodes (0 failed)"), std::string::npos) << r.text;
+  // 5 planners × 3 scenes + 4 lengths × 3 scenes = 27 episodes, none failed (the paper-literal
+  // part is not run with --quick).
+  EXPECT_NE(r.text.find("27 episodes (0 failed)"), std::string::npos) << r.text;
   const std::string report = read_all(out / "REPORT.md");
   for (const char* part : {"## Table I — comparison of approaches", "## Table II — consensus segment length",
                            "### On the scenario `paper`", "### On 2 generated `crossing` scenes",
                            "Paired over the 2 scenes both ran", "reproduce --quick --scenes 2", "**T_c = 2 s is best**",
-                           "### On 2 generated `dense` scenes", "`PLANNER@paper-literal`", "Not run with `--quick`"})
+                           "`PLANNER@paper-literal`", "Not run with `--quick`"})
     EXPECT_NE(report.find(part), std::string::npos) << part;
   // The tables come last on the terminal, after the figure lines.
   const auto tables = r.text.rfind("Table II — 2 generated `crossing` scenes");
