@@ -9,4 +9,4 @@ scenarios:
   - generate: {family: robust, seeds: {from: 9, to: 11}}
   - generate: {family: robust, seeds: {from: 13, to: 13}}
 seeds: [1]
-wall_clock_limit: 120
+wall_clock_limit: 900   # s per episode: a hang guard, roomy enough for the ASan+UBSan build of CI (one cmpc episode needed more than 120 s there)
