@@ -7,4 +7,4 @@ planners: [tracker, cmpc]
 scenarios:
   - generate: {family: dense, count: 2, first_seed: 1}
 seeds: [1]
-wall_clock_limit: 120
+wall_clock_limit: 900   # s per episode: a hang guard, roomy enough for the ASan+UBSan build of CI
