@@ -15,6 +15,7 @@
 #include <GL/glext.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <string>
@@ -108,6 +109,12 @@ class GlContext {
   static constexpr int kDummySize = 16;  // the context's own framebuffer; we draw into FBOs
 
   GlContext() : dummy_(kDummySize * kDummySize * 4) {
+    // llvmpipe rasterises in the calling thread, unless the user says otherwise. Its worker
+    // threads are joined by Mesa's own exit handler, which now and then deadlocks on their
+    // barrier (seen: `occnav render` hung after printing its exit-2 error, both threads in
+    // futex waits inside libOSMesa). Without workers there is nothing to join. Cost, measured
+    // with bench_render: a 1024² snapshot 28.6 → 33.7 ms median (rasterisation 18 → 24 ms).
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     // Compatibility profile (immediate-style client arrays), the newest version llvmpipe offers.
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                            OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
