@@ -68,7 +68,9 @@ struct EpisodeSim::Impl {
   Observation obs;       // reused every step; its pointers point into the scenario
   EpisodeResult result;  // record and status; metrics at finish()
   bool want_steps = false;
-  std::chrono::steady_clock::time_point wall_start;
+  // The wall-clock limit's end (none without a limit): the one test of step(), plan() and the loop.
+  std::optional<std::chrono::steady_clock::time_point> wall_deadline;
+  bool wall_clock_exceeded() const { return wall_deadline && std::chrono::steady_clock::now() >= *wall_deadline; }
   bool done = false;
   bool finished = false;
   std::string stop_reason;  // empty while running
@@ -143,9 +145,7 @@ struct EpisodeSim::Impl {
         rec.events.push_back({t, EventKind::kStalled, nearest, buf});
         stop_reason = "stalled";
       }
-      else if (options.wall_clock_limit_s > 0.0 && on_control_step &&
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() >
-                   options.wall_clock_limit_s) {
+      else if (on_control_step && wall_clock_exceeded()) {
         result.status = "error: wall-clock limit";
         stop_reason = "wall clock";
       }
@@ -273,7 +273,9 @@ EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const Episo
   m.result.seed = seed;
   m.result.record.trace.reserve(static_cast<std::size_t>(m.max_physics_steps / m.substeps + 2));
   m.want_steps = options.record_steps || static_cast<bool>(options.on_step);
-  m.wall_start = std::chrono::steady_clock::now();
+  if (options.wall_clock_limit_s > 0.0)
+    m.wall_deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                            std::chrono::duration<double>(options.wall_clock_limit_s));
   m.guarded([&] { m.advance(); });
 }
 
@@ -328,19 +330,9 @@ void EpisodeSim::stop_here(const std::string& status) {
   m.done = true;
 }
 
-std::optional<std::chrono::steady_clock::time_point> EpisodeSim::wall_deadline() const {
-  const Impl& m = *impl_;
-  if (!(m.options.wall_clock_limit_s > 0.0)) return std::nullopt;
-  return m.wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(m.options.wall_clock_limit_s));
-}
+std::optional<std::chrono::steady_clock::time_point> EpisodeSim::wall_deadline() const { return impl_->wall_deadline; }
 
-bool EpisodeSim::wall_clock_exceeded() const {
-  const Impl& m = *impl_;
-  return m.options.wall_clock_limit_s > 0.0 &&
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - m.wall_start).count() >
-             m.options.wall_clock_limit_s;
-}
+bool EpisodeSim::wall_clock_exceeded() const { return impl_->wall_clock_exceeded(); }
 
 void EpisodeSim::stop_wall_clock() {
   stop_here("error: wall-clock limit");

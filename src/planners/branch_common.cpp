@@ -111,7 +111,7 @@ void set_measured_state(const Observation& obs, double v_ref_param, solver::Prob
   const RobotSpec& robot = *obs.robot;
   p.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
   p.u_prev = solver::Input(obs.v, obs.omega);
-  p.v_ref = approach_speed(obs, v_ref_param < 0.0 ? obs.v_ref : v_ref_param, p.horizon * p.dt);
+  p.v_ref = approach_speed(obs, nominal_v_ref(obs, v_ref_param), p.horizon * p.dt);
   p.limits.v_min = std::max(0.0, robot.min_speed);
   p.limits.v_max = robot.max_speed;
   p.limits.kappa_max = std::tan(robot.max_steer) / robot.wheelbase;

@@ -227,7 +227,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
   // (The nominal reference speed, not the goal approach's lower one: approach_speed in branch_common.)
-  const double v_ref = shared_.v_ref_param < 0.0 ? obs.v_ref : shared_.v_ref_param;
+  const double v_ref = branch::nominal_v_ref(obs, shared_.v_ref_param);
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
   risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
   // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
@@ -349,7 +349,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   out.omega_cmd = u0(1);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
   // Held: crawling below a fifth of the reference speed, and commanded to.
-  const double held_speed = 0.2 * (shared_.v_ref_param < 0.0 ? obs.v_ref : shared_.v_ref_param);
+  const double held_speed = 0.2 * branch::nominal_v_ref(obs, shared_.v_ref_param);
   note_outcome(true, obs.v < held_speed && out.v_cmd < held_speed);
 
   // Remember this plan's inputs for a later fallback.

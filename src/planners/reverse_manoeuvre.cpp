@@ -12,7 +12,6 @@ namespace {
 constexpr double kSample = 0.1;       // m between arc samples
 constexpr double kStanding = 0.1;     // m/s: below this the robot counts as standing
 constexpr double kStopped = 0.05;     // m/s: a braking manoeuvre ends below this
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kReverseSpeed = 0.5; // m/s: the fastest backing speed (also ≤ |min_speed|, v_ref / 2)
 }  // namespace
 

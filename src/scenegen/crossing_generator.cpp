@@ -98,13 +98,7 @@ void CrossingParams::set(const std::string& key, const std::string& text, const 
     alternate = parse_bool(key, text, where);
     return;
   }
-  const double v = parse_number(key, text, where);
-  struct Field {
-    const char* name;
-    double* value;
-    double lo, hi;
-  };
-  const Field fields[] = {
+  if (set_number_field(key, text, {
       {"length", &length, 15.0, 500.0},        {"width", &width, 6.0, 100.0},
       {"offset_min", &offset_min, 0.3, 5.0},   {"offset_max", &offset_max, 0.3, 5.0},
       {"behind_min", &behind_min, 0.0, 5.0},   {"behind_max", &behind_max, 0.0, 5.0},
@@ -115,13 +109,8 @@ void CrossingParams::set(const std::string& key, const std::string& text, const 
       {"density", &density, 0.0, 0.5},         {"gap", &gap, 0.0, 5.0},
       {"start_clear", &start_clear, 2.0, 100.0}, {"goal_clear", &goal_clear, 1.0, 100.0},
       {"time_limit", &time_limit, 0.0, 3600.0},
-  };
-  for (const auto& f : fields)
-    if (key == f.name) {
-      check_range(key, v, f.lo, f.hi, where);
-      *f.value = v;
-      return;
-    }
+  }, where))
+    return;
   throw InputError(where + ": unknown generator parameter '" + key +
                    "' for family crossing (known: length, width, pairs, alternate, offset_min, offset_max, "
                    "behind_min, behind_max, spacing_min, speed_min, speed_max, trigger, block, clearance, open_width, "

@@ -141,13 +141,7 @@ void DenseParams::set(const std::string& key, const std::string& text, const std
     walls = parse_bool(key, text, where);
     return;
   }
-  const double v = parse_number(key, text, where);
-  struct Field {
-    const char* name;
-    double* value;
-    double lo, hi;
-  };
-  const Field fields[] = {
+  if (set_number_field(key, text, {
       {"field_start", &field_start, 2.0, 200.0}, {"field_length", &field_length, 5.0, 500.0},
       {"goal_clear", &goal_clear, 1.0, 100.0},   {"lane_min", &lane_min, 1.0, 30.0},
       {"lane_max", &lane_max, 1.0, 30.0},        {"row_jitter", &row_jitter, 0.0, 5.0},
@@ -160,13 +154,8 @@ void DenseParams::set(const std::string& key, const std::string& text, const std
       {"speed_max", &speed_max, 0.0, 5.0},       {"trigger", &trigger, 0.0, 20.0},
       {"stop_gap", &stop_gap, 0.0, 5.0},         {"block", &block, 0.2, 5.0},
       {"gap", &gap, 0.0, 5.0},                   {"time_limit", &time_limit, 0.0, 3600.0},
-  };
-  for (const auto& f : fields)
-    if (key == f.name) {
-      check_range(key, v, f.lo, f.hi, where);
-      *f.value = v;
-      return;
-    }
+  }, where))
+    return;
   throw InputError(where + ": unknown generator parameter '" + key +
                    "' for family dense (known: field_start, field_length, goal_clear, lane_min, lane_max, row_jitter, "
                    "row_gap_min, row_gap_max, row_missing, outer_rows, outer_offset, walls, wall_gap, wall_thickness, pairs, offset_min, offset_max, "

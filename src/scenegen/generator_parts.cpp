@@ -15,6 +15,18 @@ double parse_number(const std::string& key, const std::string& text, const std::
   return v;
 }
 
+bool set_number_field(const std::string& key, const std::string& text, std::initializer_list<NumberField> fields,
+                      const std::string& where) {
+  for (const NumberField& f : fields)
+    if (key == f.name) {
+      const double v = parse_number(key, text, where);
+      check_range(key, v, f.lo, f.hi, where);
+      *f.value = v;
+      return true;
+    }
+  return false;
+}
+
 void check_range(const std::string& key, double v, double lo, double hi, const std::string& where) {
   if (!(v >= lo && v <= hi))
     throw InputError(where + ": generator parameter '" + key + "': value " + fmt(v) + " out of range [" +

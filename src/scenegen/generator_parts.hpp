@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,17 @@ void check_range(const std::string& key, double v, double lo, double hi, const s
 int parse_count(const std::string& key, const std::string& text, int lo, int hi, const std::string& where);
 // "true"/"1" or "false"/"0", or an InputError.
 bool parse_bool(const std::string& key, const std::string& text, const std::string& where);
+
+// One numeric generator parameter: its key, where its value goes and its range.
+struct NumberField {
+  const char* name;
+  double* value;
+  double lo, hi;
+};
+// Parses `text` as a number and stores it in the field named `key` after the range check;
+// false (nothing parsed) when no field has that name.
+bool set_number_field(const std::string& key, const std::string& text, std::initializer_list<NumberField> fields,
+                      const std::string& where);
 
 // A bound on the work of generating one scene, over all its attempts: the number of box-to-box
 // distance tests it may make. Counting tests instead of timing keeps generation deterministic;

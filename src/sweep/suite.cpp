@@ -258,7 +258,8 @@ SuiteCases::SuiteCases(const Suite& suite) : suite_(suite) {
   }
   std::uint64_t grid = 1;
   for (const auto& a : suite.grid) grid *= a.values.size();
-  total_ = scenes_ * suite.planners.size() * grid * suite.seeds.size();
+  per_scene_ = suite.planners.size() * grid * suite.seeds.size();
+  total_ = scenes_ * per_scene_;
 }
 
 SuiteCases::Scene SuiteCases::scene(std::uint64_t k) const {
@@ -374,35 +375,9 @@ void limit_generated(Suite& suite, std::uint64_t count) {
     if (s.kind == ScenarioSource::Kind::kGenerated) s.count = std::min(s.count, count);
 }
 
-}  // namespace occnav
-
-namespace occnav {
-
-namespace {
-
-// content_hash (FNV-1a, then SplitMix64) fed piece by piece: the same value as content_hash of
-// the concatenated text, without building it.
-class StreamHash {
- public:
-  void add(std::string_view text) {
-    for (char c : text) {
-      h_ ^= static_cast<unsigned char>(c);
-      h_ *= 0x100000001b3ull;
-    }
-  }
-  std::uint64_t value() const { return mix64(h_); }
-
- private:
-  std::uint64_t h_ = 0xcbf29ce484222325ull;
-};
-
-}  // namespace
-
 std::shared_ptr<const Scenario> SuiteCases::scenario_at(std::uint64_t index) const {
   if (index >= total_) throw InternalError("SuiteCases::scenario_at: case " + std::to_string(index));
-  std::uint64_t per_scene = suite_.planners.size() * suite_.seeds.size();
-  for (const auto& a : suite_.grid) per_scene *= a.values.size();
-  return scene(index / per_scene).scenario;
+  return scene(index / per_scene_).scenario;
 }
 
 std::string SuiteCases::description_text() const {
@@ -435,7 +410,7 @@ SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(s
   if (total <= kMaxResolvedSuiteCases) {
     // suite_hash() of every id in order, streamed; the ids seen (at most 100000 of 16 bytes)
     // catch two cases of one configuration.
-    StreamHash h;
+    ContentHasher h;
     h.add("occnav-suite/1\n");
     std::set<std::string> ids;
     for (std::uint64_t k = 0; k < total; ++k) {
@@ -458,16 +433,8 @@ SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(s
   std::set<std::string> file_hashes;
   for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
     const ScenarioSource& s = suite.scenarios[i];
-    std::uint64_t first_case = 0;
-    {
-      std::uint64_t per_scene = suite.planners.size() * suite.seeds.size();
-      for (const auto& a : suite.grid) per_scene *= a.values.size();
-      std::uint64_t scene_no = 0;
-      for (std::size_t j = 0; j < i; ++j)
-        scene_no += suite.scenarios[j].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[j].count;
-      first_case = scene_no * per_scene;
-    }
-    const auto sc = cases.scenario_at(first_case);
+    const std::uint64_t per_scene = cases.cases_per_scene();
+    const auto sc = cases.scenario_at(cases.first_scene_of(i) * per_scene);
     const std::string hash = scenario_content_hash(*sc);
     if (s.kind == ScenarioSource::Kind::kFile && !file_hashes.insert(hash).second)
       throw InputError(s.where, "scenario '" + sc->name + "' is listed twice (the same content); remove the duplicate");
@@ -477,17 +444,9 @@ SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(s
       const bool overlap = s.first_seed < o.first_seed + o.count && o.first_seed < s.first_seed + s.count;
       if (!overlap || s.generator.name() != o.generator.name()) continue;
       // Same family with overlapping seeds: the same scenes unless the parameters differ.
-      std::uint64_t o_first = 0;
-      for (std::size_t m = 0; m < j; ++m)
-        o_first += suite.scenarios[m].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[m].count;
-      std::uint64_t per_scene = suite.planners.size() * suite.seeds.size();
-      for (const auto& a : suite.grid) per_scene *= a.values.size();
       const std::uint64_t seed = std::max(s.first_seed, o.first_seed);
-      std::uint64_t s_first = 0;
-      for (std::size_t m = 0; m < i; ++m)
-        s_first += suite.scenarios[m].kind == ScenarioSource::Kind::kFile ? 1 : suite.scenarios[m].count;
-      const auto a = cases.scenario_at((s_first + (seed - s.first_seed)) * per_scene);
-      const auto b = cases.scenario_at((o_first + (seed - o.first_seed)) * per_scene);
+      const auto a = cases.scenario_at((cases.first_scene_of(i) + (seed - s.first_seed)) * per_scene);
+      const auto b = cases.scenario_at((cases.first_scene_of(j) + (seed - o.first_seed)) * per_scene);
       if (scenario_content_hash(*a) == scenario_content_hash(*b))
         throw InputError(s.where, "generates the scenes of an earlier entry again (family '" + s.generator.name() +
                                       "', seed " + std::to_string(seed) + "); remove the duplicate");
@@ -517,8 +476,8 @@ SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(s
   std::uint64_t grid_points = 1;
   for (const auto& a : suite.grid) grid_points *= a.values.size();
   const std::uint64_t n_seeds = suite.seeds.size(), n_planners = suite.planners.size();
-  std::uint64_t scene_no = 0;
-  for (const auto& src : suite.scenarios) {
+  for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
+    const std::uint64_t scene_no = cases.first_scene_of(i);
     for (std::uint64_t pl = 0; pl < n_planners; ++pl) {
       const std::uint64_t base = ((scene_no * n_planners + pl) * grid_points) * n_seeds;
       (void)cases.at(base);
@@ -529,7 +488,6 @@ SuiteIdentity identify_suite(const SuiteCases& cases, const std::function<bool(s
         for (std::uint64_t v = 1; v < a.values.size(); ++v, ++id.resolved) (void)cases.at(base + v * stride * n_seeds);
       }
     }
-    scene_no += src.kind == ScenarioSource::Kind::kFile ? 1 : src.count;
   }
   id.hash = hash_hex(content_hash(cases.description_text()));
   return id;

@@ -65,6 +65,12 @@ Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& resu
 
 void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
 
+// The nominal reference speed: `v_ref_param`, or the observation's when it is < 0 (before the
+// goal approach lowers it; set_measured_state writes the lowered one into the problem).
+inline double nominal_v_ref(const Observation& obs, double v_ref_param) {
+  return v_ref_param < 0.0 ? obs.v_ref : v_ref_param;
+}
+
 // The speed reference near the goal: min(v_ref, √(2·a·d), √(a/κ)) with a = max_decel / 2, d the
 // distance to the goal less half the goal tolerance (so the car can stop within the tolerance at
 // any v_ref) and κ = 2·sin(α)/‖goal − p‖ the curvature of the arc tangent to the heading that

@@ -111,6 +111,10 @@ class SuiteCases {
   // The scenario of case `index` alone (no parameters resolved): cheap for cases in index order.
   std::shared_ptr<const Scenario> scenario_at(std::uint64_t index) const;
   const Suite& suite() const { return suite_; }
+  // Cases per scene (planners × grid points × seeds), and the scene number of scenario source
+  // `source`'s first scene: scene k's cases are k·cases_per_scene() … (k + 1)·cases_per_scene() − 1.
+  std::uint64_t cases_per_scene() const { return per_scene_; }
+  std::uint64_t first_scene_of(std::size_t source) const { return source_first_[source]; }
   // The description hashed by identify_suite for suites above kMaxResolvedSuiteCases.
   std::string description_text() const;
 
@@ -123,7 +127,7 @@ class SuiteCases {
   const Suite& suite_;
   std::vector<Scene> files_;                  // loaded file scenarios, by source
   std::vector<std::uint64_t> source_first_;   // first scene number of each source
-  std::uint64_t scenes_ = 0, total_ = 0;
+  std::uint64_t scenes_ = 0, per_scene_ = 0, total_ = 0;
   mutable std::uint64_t cached_k_ = ~0ULL;    // the last generated scene
   mutable Scene cached_;
 };

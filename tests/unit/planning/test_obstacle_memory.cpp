@@ -3,18 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "occnav/planning/obstacle_memory.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-VisibleObstacle seen(int id, Vec2 c, Vec2 v = {0.0, 0.0}) {
-  VisibleObstacle o;
-  o.id = id;
-  o.box = {c, {1.5, 1.5}, 0.0};
-  o.bound = o.box.bounding_circle();
-  o.velocity = v;
-  return o;
-}
+// A 1.5 m block as the planner sees it (the tests' one builder).
+VisibleObstacle seen(int id, Vec2 c, Vec2 v = {0.0, 0.0}) { return test::visible_block(id, c, v); }
 
 Observation at(double t, Vec2 p, std::vector<VisibleObstacle> obstacles) {
   Observation obs;
