@@ -5,11 +5,16 @@
 
 #include "occnav/core/rng.hpp"
 #include "occnav/planners/branch_common.hpp"
+#include "occnav/planners/rollout_recovery.hpp"
 #include "occnav/planning/prediction.hpp"
 
 namespace occnav {
 
 namespace {
+
+// Occluded regions examined for hiding room, nearest first (the nearest `occluded_regions` of them
+// with room are used).
+constexpr int kRoomCandidates = 32;
 
 std::string branch_label(double vobs) {
   if (vobs <= 0.0) return "no risk regions";
@@ -72,6 +77,11 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
        "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); reaction: the same, "
        "growing at most for T_r = control period + v_ref/max_decel (passive safety under replanning); paper: eq. "
        "(risk_radius) at every step"},
+      {"risk_hiding_room", K::kBool, 0.0, "", 0, 1, {},
+       "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
+       "room are skipped (default false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
+      {"risk_hidden_size", K::kNumber, -1.0, "m", -1.0, 100.0, {},
+       "edge of the smallest hidden obstacle guarded against by the hiding room; -1: as large as the occluder"},
       {"risk_v_floor", K::kNumber, -1.0, "m/s", -1.0, 20.0, {},
        "speed used in eq. (risk_radius) below it (at rest it would divide by ~0); -1: risk_v_floor_ratio·v_ref"},
       {"risk_v_floor_ratio", K::kNumber, 0.55, "", 0.01, 10.0, {}, "speed floor as a fraction of v_ref (0.55·1.8 ≈ 1 m/s)"},
@@ -84,6 +94,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
        "consecutive failed solves after which the risk regions are relaxed one level (0: never)"},
       {"recovery_relax_levels", K::kInteger, 3.0, "", 0, 8, {},
        "relaxation levels: level L assumes v_obs,max·(1 − L/levels) and half v_ref; L = levels ignores risk regions"},
+      {"recovery_rollout", K::kBool, 1.0, "", 0, 1, {},
+       "after a failed solve, execute the best roll-out feasible for the failed problem that nears the guidance "
+       "target, instead of braking (rollout_recovery.hpp)"},
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
       {"reverse_distance", K::kNumber, 1.5, "m", 0.0, 20.0, {},
        "when min_speed < 0: distance backed out of a dead end (no free forward arc) after failed or held solves (0: never reverse)"},
@@ -128,11 +141,14 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.d_risk = p.number("risk_spacing");
   risk_params_.reachable = p.choice("risk_model") != "paper";
   risk_reaction_ = p.choice("risk_model") == "reaction";
+  risk_params_.hiding_room = p.boolean("risk_hiding_room");
+  risk_params_.hidden_inscribed = p.number("risk_hidden_size") > 0.0 ? 0.5 * p.number("risk_hidden_size") : 0.0;
   risk_v_floor_ = p.number("risk_v_floor");
   risk_v_floor_ratio_ = p.number("risk_v_floor_ratio");
   risk_r_max_ = p.number("risk_r_max");
   risk_r_max_time_ = p.number("risk_r_max_time");
   recovery_iterations_ = p.integer("recovery_iterations");
+  recovery_rollout_ = p.boolean("recovery_rollout");
   branch::ReverseParams rp;
   rp.distance = p.number("reverse_distance");
   rp.margin = shared_.safety_margin;
@@ -239,7 +255,13 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
-  select_occluded_regions(obs, risk_params_.regions, regions_);
+  // With the hiding room, the nearest regions that have room (keep_regions_with_room).
+  if (risk_params_.hiding_room) {
+    select_occluded_regions(obs, kRoomCandidates, regions_);
+    keep_regions_with_room(obs, risk_params_, regions_);
+  } else {
+    select_occluded_regions(obs, risk_params_.regions, regions_);
+  }
 
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
@@ -331,11 +353,25 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   }
   fill_plan(obs, *rep, out);
   if (!rep->usable(o.feasibility_tol)) {
+    note_outcome(false);
+    // A roll-out feasible for this very problem (rollout_recovery.hpp), when one makes progress:
+    // executed, and the next solve starts from it.
+    // After 10 failed solves in a row (1 s at 10 Hz) any feasible roll-out that moves will do.
+    constexpr int kEscapeAfter = 10;
+    if (recovery_rollout_ && (branch::best_feasible_rollout(problem_, rollout_) ||
+                              (failures_ >= kEscapeAfter && branch::best_feasible_rollout(problem_, rollout_, true)))) {
+      // Still a fallback step (the optimiser failed): counted and traced as one.
+      out.v_cmd = rollout_.inputs[0](0);
+      out.omega_cmd = rollout_.inputs[0](1);
+      out.status = PlanStatus::kFallback;
+      out.telemetry.fallback = true;
+      solver_.seed_rollout(rollout_.inputs.data(), static_cast<int>(rollout_.inputs.size()));
+      return;
+    }
     // Never warm-start from a failed iterate (an infeasible step can leave it far off): the next
     // solve starts from the braking plan applied now.
     fallback_.apply(obs, out);
     seed_braking(obs, out);
-    note_outcome(false);
     return;
   }
 

@@ -20,7 +20,9 @@ const std::vector<PlannerPreset>& planner_presets() {
            // penalty escalation never fires (it acts only above this tolerance).
            {"feasibility_tol", "1000000"},
            {"risk_model", "paper"},
+           {"risk_hiding_room", "false"},
            {"recovery_iterations", "0"},
+           {"recovery_rollout", "false"},
        }},
   };
   return presets;

@@ -2,6 +2,8 @@
 // risk_regions.hpp for the speed floor, cap and containment rule.
 #include "occnav/planning/risk_regions.hpp"
 
+#include "occnav/planning/hiding_room.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,6 +14,37 @@ double risk_radius(double dist, double v, double v_obs_max, double r_obs, const 
   const double v_eff = std::max(v, params.v_floor);
   // eq. (risk_radius)
   return dist / (v_eff + params.sigma) * v_obs_max + r_obs;
+}
+
+namespace {
+
+double hidden_inscribed(const RiskRegionParams& params, double r_obs) {
+  return params.hidden_inscribed > 0.0 ? params.hidden_inscribed : r_obs / std::sqrt(2.0);
+}
+
+}  // namespace
+
+void keep_regions_with_room(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& regions) {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < regions.size() && static_cast<int>(kept) < params.regions; ++k) {
+    OccludedRegion& reg = regions[k];
+    if (reg.lines.robot_inside) continue;
+    const double r_in = hidden_inscribed(params, reg.occluder.r);
+    const double from = reg.lines.length;
+    const double until = std::max(obs.sensor.range, from + kHidingStep);
+    bool any = false;
+    for (int j = 0; j < 2; ++j) {
+      reg.room_first[j] = -1.0;
+      reg.room_stop[j] = from;
+      if (!reg.line_used[j]) continue;
+      reg.room_stop[j] = hiding_line_stop(reg, j, obs.obstacles, from, until);
+      reg.room_first[j] = next_hiding_point(reg, j, obs.obstacles, r_in, from, reg.room_stop[j]);
+      any = any || reg.room_first[j] >= 0.0;
+    }
+    reg.room_known = true;
+    if (any) regions[kept++] = reg;
+  }
+  regions.resize(kept);
 }
 
 void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegion>& regions, double v_obs_max,
@@ -25,16 +58,26 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
     if (reg.lines.robot_inside) continue;
     const double r_obs = reg.occluder.r;
     const double d_risk = params.d_risk > 0.0 ? params.d_risk : r_obs;
+    const bool room = params.hiding_room && reg.room_known;
+    const double r_in = hidden_inscribed(params, r_obs);
     for (int j = 0; j < 2; ++j) {
       if (!reg.line_used[j]) continue;  // runs along an elongated occluder (occlusion.hpp)
+      double along_prev = -1.0;
       for (int i = 0; i < params.circles_per_line; ++i) {
         RiskCircle rc;
         rc.region = k;
         rc.obstacle_id = reg.obstacle_id;
         rc.line = j;
         rc.index = i;
-        // eq. (centers): (i·d_risk + √(d_obs² − r_obs²)) · R·(unit tangent direction j) + p.
-        const double along = i * d_risk + reg.lines.length;
+        // eq. (centers): (i·d_risk + √(d_obs² − r_obs²)) · R·(unit tangent direction j) + p;
+        // with the hiding room, the first point at or past it where a hidden centre fits.
+        double along = i * d_risk + reg.lines.length;
+        if (room) {
+          along = i == 0 ? reg.room_first[j]
+                         : next_hiding_point(reg, j, obs.obstacles, r_in, along_prev + d_risk, reg.room_stop[j]);
+          if (along < 0.0) break;  // no room further along this line
+          along_prev = along;
+        }
         rc.circle.c = reg.apex + reg.direction[j] * along;
         // eq. (risk_radius), with the speed floor; ‖c − p‖ = along.
         const double dist = distance(rc.circle.c, reg.apex);

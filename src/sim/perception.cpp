@@ -65,8 +65,15 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
       world_.obstacle_pieces(i, pieces_);
       for (const ShapePiece& p : pieces_) {
         const double len = std::max(p.box.size.x, p.box.size.y);
+        // A four-cornered piece with its bounding box's area is that box.
+        const bool rectangle = !p.is_circle && p.polygon.size() == 4 &&
+                               std::abs(std::abs(polygon_signed_area(p.polygon)) - p.box.size.x * p.box.size.y) <=
+                                   1e-9 * std::max(1.0, p.box.size.x * p.box.size.y);
+        const ObstaclePart::Kind kind = p.is_circle   ? ObstaclePart::Kind::kCircle
+                                        : rectangle   ? ObstaclePart::Kind::kBox
+                                                      : ObstaclePart::Kind::kPolygon;
         if (p.is_circle || len <= kMaxPartLength) {
-          if (p.box.distance_to(pose.p) <= sensor_.range) o.parts.push_back({p.box, p.bound_r});
+          if (p.box.distance_to(pose.p) <= sensor_.range) o.parts.push_back({p.box, p.bound_r, kind});
           continue;
         }
         const int cuts = static_cast<int>(std::ceil(len / kMaxPartLength));
@@ -77,7 +84,7 @@ void Perception::observe(const Pose& pose, std::vector<VisibleObstacle>& out, st
           OrientedBox b = p.box;
           b.c = p.box.c + axis * (-0.5 * len + (k + 0.5) * piece);
           (along_x ? b.size.x : b.size.y) = piece;
-          if (b.distance_to(pose.p) <= sensor_.range) o.parts.push_back({b, b.bounding_radius()});
+          if (b.distance_to(pose.p) <= sensor_.range) o.parts.push_back({b, b.bounding_radius(), kind});
         }
       }
     }

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "occnav/planners/branch_common.hpp"
+#include "occnav/planners/rollout_recovery.hpp"
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/occlusion.hpp"
 #include "occnav/planners/registry.hpp"
@@ -85,6 +86,8 @@ class CmpcPlanner final : public Planner {
   bool risk_reaction_ = false;  // risk_model = reaction
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;
+  bool recovery_rollout_ = true;  // recovery_rollout: a feasible roll-out instead of braking
+  branch::Rollout rollout_;       // its scratch
   int relax_after_ = 5, relax_levels_ = 3;
   // Recovery state: consecutive failed / good solves, relaxation level (0: the configured risk).
   int failures_ = 0, successes_ = 0, held_ = 0, relax_level_ = 0;

@@ -16,6 +16,10 @@ namespace occnav {
 struct ObstaclePart {
   OrientedBox box;
   double bound_r = 0.0;
+  // What `box` is of the piece: the piece itself (a wall segment, a rectangle), the bounding box
+  // of a circle of radius bound_r, or the bounding box of another convex polygon.
+  enum class Kind { kPolygon, kBox, kCircle };
+  Kind kind = Kind::kPolygon;
 };
 
 struct VisibleObstacle {

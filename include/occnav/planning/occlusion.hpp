@@ -81,6 +81,12 @@ struct OccludedRegion {
   // (box_cover) gives a region whose line is kept only when the whole box lies on the cone side
   // of it: that line is a true edge of the box's shadow, the other runs along the box.
   bool line_used[2] = {true, true};
+  // Hiding room (hiding_room.hpp), filled by keep_regions_with_room: per line, the distance from
+  // the apex of the first point where a hidden obstacle's centre can be (−1: none) and where the
+  // line enters a visible obstacle (the search ends there). room_known is false until then.
+  bool room_known = false;
+  double room_first[2] = {-1.0, -1.0};
+  double room_stop[2] = {0.0, 0.0};
 
   // World angle of tangent line j (θ + lines.angle[j]), wrapped to (−π, π], rad.
   double world_angle(int j) const { return wrap_angle(robot_heading + lines.angle[j]); }

@@ -8,7 +8,7 @@
 //   radius  r = ‖c − p‖ / (max(v, v_floor) + σ) · v_obs,max + r_obs              eq. (risk_radius)
 //
 // with φ_j the body-frame tangent angle (the paper's (1, m_j)/√(1 + m_j²), see occlusion.hpp) and
-// R the rotation by the robot heading. Five departures from the printed equations, on purpose:
+// R the rotation by the robot heading. Six departures from the printed equations, on purpose:
 //
 //   * Speed floor. Eq. (risk_radius) divides by the robot speed v; at rest the radius is
 //     ‖c − p‖/σ·v_obs,max ≈ 10⁴·‖c − p‖ m. We use max(v, v_floor) in place of v (default
@@ -21,6 +21,12 @@
 //   * Reaction bound (RiskRegionParams::reaction_time > 0, with reachable sets): the radius stops
 //     growing at r_obs + v_obs,max·T_r, where an obstacle seen T_r ago could have stopped the
 //     robot (see the parameter).
+//   * Hiding room (RiskRegionParams::hiding_room, off by default; hiding_room.hpp): circle i of a
+//     line is centred not at i·d_risk past the tangent point but at the first point at or past it
+//     where a hidden obstacle's centre can be (its inscribed disc overlaps no visible obstacle),
+//     before the line enters another visible obstacle; a line with no such point has no circles,
+//     and a region with none on either line is not one of the `regions` nearest (the next
+//     candidate takes its place: keep_regions_with_room).
 //   * Containment rule. A circle that already contains the robot makes its branch infeasible at
 //     k = 0, where the state is fixed. The caller's constraint is ‖s(k) − c‖ ≥ r + r_robot +
 //     margin; so each radius is shrunk to r ≤ ‖c − p‖ − (r_robot + containment_clearance), with
@@ -74,6 +80,12 @@ struct RiskRegionParams {
   // stopped, or clear, when a hidden obstacle can reach it), weaker than the paper's circle, which
   // needs no reaction at all. See README, obstacle-dense scenes.
   double reaction_time = 0.0;
+  // Hiding room (ours; false = the paper's centres at the tangent points, eq. centers): see above.
+  // Off by default: measured on corridor seeds 1–20 it lowered cmpc0 from 17 to 14 goals (README).
+  bool hiding_room = false;
+  // Inscribed radius of the smallest hidden obstacle guarded against, m; ≤ 0: the occluder's own
+  // (r_obs/√2, a square as large as the occluder: the paper's hidden obstacles are its blocks).
+  double hidden_inscribed = 0.0;
 };
 
 // One risk circle.
@@ -97,6 +109,12 @@ struct RiskCircle {
 // capacity reused), ordered by region, then line, then i; dropped circles are absent.
 void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegion>& regions, double v_obs_max,
                           const RiskRegionParams& params, std::vector<RiskCircle>& out);
+
+// Hiding room (hiding_room.hpp) of every candidate in `regions` (ordered nearest first, as
+// select_occluded_regions returns them), keeping, in order, the first params.regions candidates
+// that have room on a used line; fills each kept region's room_* fields. Uses obs.obstacles and
+// obs.sensor.range (the search along a line ends at the sensor range).
+void keep_regions_with_room(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& regions);
 
 // Convenience: selects the regions (select_occluded_regions(obs, params.regions)) and computes
 // the circles, allocating.

@@ -1,0 +1,103 @@
+// Recovery by a feasible roll-out; see rollout_recovery.hpp.
+#include "occnav/planners/rollout_recovery.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace occnav::branch {
+namespace {
+
+// Roll-out states of eq. (Hkin) from s(0); positions of s(1) … s(N) into `pos`.
+void positions(const solver::ProblemSpec& p, const std::vector<solver::Input>& u, std::vector<Eigen::Vector2d>& pos) {
+  pos.resize(u.size());
+  double x = p.s0(0), y = p.s0(1), th = p.s0(2);
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    x += p.dt * u[k](0) * std::cos(th);
+    y += p.dt * u[k](0) * std::sin(th);
+    th += p.dt * u[k](1);
+    pos[k] = Eigen::Vector2d(x, y);
+  }
+}
+
+double margin_of(const solver::ProblemSpec& p, const std::vector<Eigen::Vector2d>& pos) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int z = 0; z < p.n_branches; ++z) {
+    const solver::BranchSpec& b = p.branches[static_cast<std::size_t>(z)];
+    for (int i = 0; i < b.n_circles(); ++i) {
+      const solver::MovingCircle& c = b.circles[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < pos.size(); ++k) {
+        const int j = static_cast<int>(k) + 1;  // state s(j), as in the solver's constraints
+        m = std::min(m, (pos[k] - c.centre_at(j, p.dt)).norm() - c.radius_at(j, p.dt));
+      }
+    }
+  }
+  return m;
+}
+
+// Speed profile: from v0 to v_c at the acceleration limit, held until `move` steps, then braking
+// to 0 at the same limit.
+void speed_profile(double v0, double v_c, double a_dt, int move, int n, std::vector<double>& v) {
+  v.assign(static_cast<std::size_t>(n), 0.0);
+  double cur = v0;
+  for (int k = 0; k < n; ++k) {
+    const double want = k < move ? v_c : 0.0;
+    cur = want > cur ? std::min(want, cur + a_dt) : std::max(want, cur - a_dt);
+    v[static_cast<std::size_t>(k)] = cur;
+  }
+}
+
+}  // namespace
+
+double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::Input>& u) {
+  std::vector<Eigen::Vector2d> pos;
+  positions(p, u, pos);
+  return margin_of(p, pos);
+}
+
+bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool escape) {
+  const int n = p.horizon;
+  if (n <= 1 || p.n_branches <= 0) return false;
+  const Eigen::Vector2d g = p.branches[0].guidance;
+  const double here = (p.s0.head<2>() - g).norm();
+  const double kmax = p.limits.kappa_max;
+  // |Δv| per step: the problem's bound, or (none given) a stop from v_max within 4 steps.
+  const double a_dt = p.limits.a_max > 0.0 ? p.limits.a_max * p.dt : 0.25 * p.limits.v_max;
+  const double v0 = std::clamp(p.u_prev(0), p.limits.v_min, p.limits.v_max);
+  const double v_ref = std::min(p.v_ref, p.limits.v_max);
+  // Progress: must end closer to g than the robot is; the least end distance wins. Escape: the
+  // largest margin of a moving candidate wins.
+  double best = escape ? 0.0 : here - 1e-3;
+  bool found = false;
+  std::vector<double> v;
+  std::vector<solver::Input> u(static_cast<std::size_t>(n));
+  std::vector<Eigen::Vector2d> pos;
+  for (const double frac : {0.5, 0.25}) {
+    const double v_c = std::max(p.limits.v_min, frac * v_ref);
+    for (const int move : {n / 2, n / 4}) {
+      if (move < 1) continue;
+      speed_profile(v0, v_c, a_dt, move, n, v);
+      for (int ia = -4; ia <= 4; ++ia)
+        for (int ib = -4; ib <= 4; ++ib) {
+          const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
+          for (int k = 0; k < n; ++k) {
+            const double vk = v[static_cast<std::size_t>(k)];
+            u[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
+          }
+          positions(p, u, pos);
+          const double end = (pos.back() - g).norm();
+          if (!escape && end >= best) continue;  // not better than the best so far
+          const double margin = margin_of(p, pos);
+          if (margin < 0.0) continue;  // violates eq. (Gobs) or (Grisk)
+          if (escape && margin <= best) continue;
+          best = escape ? margin : end;
+          found = true;
+          out.inputs = u;
+          out.end_distance = end;
+        }
+    }
+  }
+  return found;
+}
+
+}  // namespace occnav::branch

@@ -1,0 +1,85 @@
+// Recovery roll-outs (rollout_recovery.hpp) against hand-computed unicycle motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "occnav/planners/rollout_recovery.hpp"
+
+namespace occnav::branch {
+namespace {
+
+solver::ProblemSpec straight_problem() {
+  solver::ProblemSpec p;
+  p.horizon = 4;
+  p.dt = 0.5;
+  p.n_branches = 1;
+  p.s0 = solver::State(0.0, 0.0, 0.0);
+  p.limits.v_max = 2.0;
+  p.limits.kappa_max = 1.0;
+  return p;
+}
+
+TEST(Rollout, MarginOfAStraightRunAgainstACircle) {
+  solver::ProblemSpec p = straight_problem();
+  solver::MovingCircle c;
+  c.c0 = Eigen::Vector2d(3.0, 0.0);
+  c.r = 0.5;
+  ASSERT_TRUE(p.branches[0].add_obstacle(c).ok());
+  // v = 1 m/s, Δt = 0.5 s: x = 0.5, 1, 1.5, 2 at s(1..4); nearest 1 m from the centre.
+  const std::vector<solver::Input> u(4, solver::Input(1.0, 0.0));
+  EXPECT_NEAR(rollout_margin(p, u), 1.0 - 0.5, 1e-12);
+  // A circle moving toward the robot at 1 m/s: centre at 3 − 0.5·j at s(j), x = 0.5·j, so the
+  // distance is |3 − j|: 0 at j = 3, where the robot's centre meets the circle's.
+  solver::ProblemSpec q = straight_problem();
+  c.vel = Eigen::Vector2d(-1.0, 0.0);
+  ASSERT_TRUE(q.branches[0].add_obstacle(c).ok());
+  EXPECT_NEAR(rollout_margin(q, u), 0.0 - 0.5, 1e-12);
+}
+
+TEST(Rollout, BestCandidateIsFeasibleAndNearsTheTarget) {
+  solver::ProblemSpec p = straight_problem();
+  p.horizon = 12;
+  p.dt = 0.25;
+  p.v_ref = 1.6;
+  p.branches[0].guidance = Eigen::Vector2d(6.0, 3.0);
+  // A disc straight ahead.
+  solver::MovingCircle c;
+  c.c0 = Eigen::Vector2d(1.6, 0.0);
+  c.r = 0.8;
+  ASSERT_TRUE(p.branches[0].add_obstacle(c).ok());
+  Rollout r;
+  ASSERT_TRUE(best_feasible_rollout(p, r));
+  ASSERT_EQ(r.inputs.size(), 12u);
+  // Replay it by hand: every state clear of the disc, the end nearer the target, at rest.
+  double x = 0, y = 0, th = 0;
+  for (const solver::Input& uk : r.inputs) {
+    EXPECT_LE(std::abs(uk(1)), p.limits.kappa_max * uk(0) + 1e-12);
+    x += p.dt * uk(0) * std::cos(th);
+    y += p.dt * uk(0) * std::sin(th);
+    th += p.dt * uk(1);
+    EXPECT_GE(std::hypot(x - 1.6, y) - 0.8, 0.0);
+  }
+  EXPECT_NEAR(std::hypot(x - 6.0, y - 3.0), r.end_distance, 1e-9);
+  EXPECT_LT(r.end_distance, std::hypot(6.0, 3.0));
+  EXPECT_EQ(r.inputs.back()(0), 0.0);
+}
+
+TEST(Rollout, NoneWhenEnclosed) {
+  solver::ProblemSpec p = straight_problem();
+  p.horizon = 8;
+  p.branches[0].guidance = Eigen::Vector2d(5.0, 0.0);
+  // A ring of discs 0.3 m around the robot: every moving candidate enters one.
+  for (int i = 0; i < 16; ++i) {
+    solver::MovingCircle c;
+    const double a = 2.0 * 3.141592653589793 * i / 16;
+    c.c0 = Eigen::Vector2d(0.6 * std::cos(a), 0.6 * std::sin(a));
+    c.r = 0.3;
+    ASSERT_TRUE(p.branches[0].add_obstacle(c).ok());
+  }
+  Rollout r;
+  EXPECT_FALSE(best_feasible_rollout(p, r));
+  EXPECT_FALSE(best_feasible_rollout(p, r, /*escape=*/true));
+}
+
+}  // namespace
+}  // namespace occnav::branch
