@@ -73,10 +73,10 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
       {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
-      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reaction", "reachable", "paper"},
+      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reaction", "reachable", "braking", "paper"},
        "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); reaction: the same, "
        "growing at most for T_r = control period + v_ref/max_decel (passive safety under replanning); paper: eq. "
-       "(risk_radius) at every step"},
+       "(risk_radius) at every step; braking: r_obs + v_obs,max·T plus speed terms, passable slowly (risk_regions.hpp)"},
       {"risk_hiding_room", K::kBool, 0.0, "", 0, 1, {},
        "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
        "room are skipped (default false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
@@ -141,6 +141,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.d_risk = p.number("risk_spacing");
   risk_params_.reachable = p.choice("risk_model") != "paper";
   risk_reaction_ = p.choice("risk_model") == "reaction";
+  risk_params_.braking = p.choice("risk_model") == "braking";
   risk_params_.hiding_room = p.boolean("risk_hiding_room");
   risk_params_.hidden_inscribed = p.number("risk_hidden_size") > 0.0 ? 0.5 * p.number("risk_hidden_size") : 0.0;
   risk_v_floor_ = p.number("risk_v_floor");
@@ -249,6 +250,8 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
   // brake to a stop from the reference speed.
   risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
+  risk_params_.braking_delay = obs.control_period;
+  risk_params_.braking_decel = robot.max_decel;
   // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.
   const double vobs_scale = relax_vobs_scale();
   if (relax_level_ > 0) problem_.v_ref *= 0.5;
@@ -282,8 +285,10 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
         branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b);
     for (std::size_t i = 0; added.ok() && i < branch_risk_[z].size(); ++i) {
       const RiskCircle& rc = branch_risk_[z][i];
-      added = b.add_risk(Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y), rc.circle.r + inflate, rc.r_start + inflate,
-                         rc.growth);
+      const Eigen::Vector2d c(rc.circle.c.x, rc.circle.c.y);
+      added = rc.speed_gain > 0.0 || rc.speed_gain2 > 0.0
+                  ? b.add_speed_risk(c, rc.circle.r + inflate, rc.speed_gain, rc.speed_gain2)
+                  : b.add_risk(c, rc.circle.r + inflate, rc.r_start + inflate, rc.growth);
     }
     if (!added.ok()) return added;
   }

@@ -20,7 +20,8 @@ void positions(const solver::ProblemSpec& p, const std::vector<solver::Input>& u
   }
 }
 
-double margin_of(const solver::ProblemSpec& p, const std::vector<Eigen::Vector2d>& pos) {
+double margin_of(const solver::ProblemSpec& p, const std::vector<Eigen::Vector2d>& pos,
+                 const std::vector<solver::Input>& u) {
   double m = std::numeric_limits<double>::infinity();
   for (int z = 0; z < p.n_branches; ++z) {
     const solver::BranchSpec& b = p.branches[static_cast<std::size_t>(z)];
@@ -28,7 +29,7 @@ double margin_of(const solver::ProblemSpec& p, const std::vector<Eigen::Vector2d
       const solver::MovingCircle& c = b.circles[static_cast<std::size_t>(i)];
       for (std::size_t k = 0; k < pos.size(); ++k) {
         const int j = static_cast<int>(k) + 1;  // state s(j), as in the solver's constraints
-        m = std::min(m, (pos[k] - c.centre_at(j, p.dt)).norm() - c.radius_at(j, p.dt));
+        m = std::min(m, (pos[k] - c.centre_at(j, p.dt)).norm() - c.radius_at(j, p.dt, u[k](0)));
       }
     }
   }
@@ -52,7 +53,7 @@ void speed_profile(double v0, double v_c, double a_dt, int move, int n, std::vec
 double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::Input>& u) {
   std::vector<Eigen::Vector2d> pos;
   positions(p, u, pos);
-  return margin_of(p, pos);
+  return margin_of(p, pos, u);
 }
 
 bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool escape) {
@@ -87,7 +88,7 @@ bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool esca
           positions(p, u, pos);
           const double end = (pos.back() - g).norm();
           if (!escape && end >= best) continue;  // not better than the best so far
-          const double margin = margin_of(p, pos);
+          const double margin = margin_of(p, pos, u);
           if (margin < 0.0) continue;  // violates eq. (Gobs) or (Grisk)
           if (escape && margin <= best) continue;
           best = escape ? margin : end;

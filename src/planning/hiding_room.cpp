@@ -75,7 +75,7 @@ double hiding_clearance(const std::vector<VisibleObstacle>& obstacles, Vec2 p) {
 
 double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
                         double from, double until) {
-  const Vec2 o = region.apex, d = region.direction[j];
+  const Vec2 o = region.apex, d = region.room_dir[j];
   double stop = until;
   double t0 = 0.0, t1 = 0.0;
   for (const VisibleObstacle& ob : obstacles) {
@@ -98,12 +98,44 @@ double next_hiding_point(const OccludedRegion& region, int j, const std::vector<
                          double r_in, double from, double stop) {
   double a = from;
   while (a < stop) {
-    const double c = hiding_clearance(obstacles, region.apex + region.direction[j] * a);
+    const double c = hiding_clearance(obstacles, region.apex + region.room_dir[j] * a);
     if (c >= r_in) return a;
     // clearance is 1-Lipschitz along the line: nothing before a + (r_in − c) has room.
     a += std::max(r_in - c, kHidingStep);
   }
   return -1.0;
+}
+
+void set_shadow_rays(const Observation& obs, OccludedRegion& reg) {
+  for (int j = 0; j < 2; ++j) {
+    reg.room_dir[j] = reg.direction[j];
+    reg.room_start[j] = reg.lines.length;
+  }
+  const int k = reg.obstacle_index;
+  if (k < 0 || k >= static_cast<int>(obs.obstacles.size())) return;
+  const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
+  if (!o.parts.empty() || std::abs(o.bound.r - reg.occluder.r) > 1e-12 || distance(o.bound.c, reg.occluder.c) > 1e-12)
+    return;  // another shape, or one piece of an elongated box's cover: the tangent lines
+  Vec2 corners[4];
+  o.box.corners(corners);
+  const double bearing = std::atan2(o.box.c.y - reg.apex.y, o.box.c.x - reg.apex.x);
+  double hi = -kPi, lo = kPi;
+  int i_hi = 0, i_lo = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 d = corners[i] - reg.apex;
+    const double a = wrap_angle(std::atan2(d.y, d.x) - bearing);
+    if (a > hi) hi = a, i_hi = i;
+    if (a < lo) lo = a, i_lo = i;
+  }
+  // Line 1 is the β + α side (counter-clockwise), line 2 the β − α side.
+  const int idx[2] = {i_hi, i_lo};
+  for (int j = 0; j < 2; ++j) {
+    const Vec2 d = corners[idx[j]] - reg.apex;
+    const double len = norm(d);
+    if (len <= 1e-9) return;
+    reg.room_dir[j] = d * (1.0 / len);
+    reg.room_start[j] = len;
+  }
 }
 
 }  // namespace occnav

@@ -10,6 +10,7 @@ constexpr double kAtRest = 1e-6;  // squared speed below which an obstacle is at
 
 void ObstacleMemory::clear() {
   entries_.clear();
+  tracks_.clear();
   moved_.clear();
 }
 
@@ -25,6 +26,10 @@ void ObstacleMemory::update(const Observation& obs) {
     const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.last.id == o.id; });
     if (moving || std::find(moved_.begin(), moved_.end(), o.id) != moved_.end()) {
       if (it != entries_.end()) entries_.erase(it);
+      // Tracks: refreshed while seen (a mover seen at rest again is tracked standing).
+      const auto tr = std::find_if(tracks_.begin(), tracks_.end(), [&](const Entry& e) { return e.last.id == o.id; });
+      if (tr != tracks_.end()) *tr = Entry{o, obs.t};
+      else tracks_.push_back(Entry{o, obs.t});
       continue;
     }
     if (it != entries_.end()) *it = Entry{o, obs.t};
@@ -36,6 +41,9 @@ void ObstacleMemory::update(const Observation& obs) {
                                          distance(e.last.bound.c, obs.pose.p) - e.last.bound.r > params_.max_distance;
                                 }),
                  entries_.end());
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const Entry& e) { return obs.t - e.t_seen > params_.track_time; }),
+                tracks_.end());
 }
 
 const Observation& ObstacleMemory::augment(const Observation& obs, Observation& out) const {
@@ -45,6 +53,18 @@ const Observation& ObstacleMemory::augment(const Observation& obs, Observation& 
     const bool visible = std::any_of(obs.obstacles.begin(), obs.obstacles.end(),
                                      [&](const VisibleObstacle& o) { return o.id == e.last.id; });
     if (!visible) out.obstacles.push_back(e.last);
+  }
+  for (const Entry& e : tracks_) {
+    const bool visible = std::any_of(obs.obstacles.begin(), obs.obstacles.end(),
+                                     [&](const VisibleObstacle& o) { return o.id == e.last.id; });
+    if (visible) continue;
+    // Constant velocity from where it was last seen.
+    VisibleObstacle o = e.last;
+    const Vec2 shift = o.velocity * (obs.t - e.t_seen);
+    o.box.c = o.box.c + shift;
+    o.bound.c = o.bound.c + shift;
+    for (ObstaclePart& p : o.parts) p.box.c = p.box.c + shift;
+    out.obstacles.push_back(o);
   }
   return out;
 }

@@ -30,10 +30,11 @@ void keep_regions_with_room(const Observation& obs, const RiskRegionParams& para
     OccludedRegion& reg = regions[k];
     if (reg.lines.robot_inside) continue;
     const double r_in = hidden_inscribed(params, reg.occluder.r);
-    const double from = reg.lines.length;
-    const double until = std::max(obs.sensor.range, from + kHidingStep);
+    set_shadow_rays(obs, reg);
     bool any = false;
     for (int j = 0; j < 2; ++j) {
+      const double from = reg.room_start[j];
+      const double until = std::max(obs.sensor.range, from + kHidingStep);
       reg.room_first[j] = -1.0;
       reg.room_stop[j] = from;
       if (!reg.line_used[j]) continue;
@@ -72,24 +73,28 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
         // eq. (centers): (i·d_risk + √(d_obs² − r_obs²)) · R·(unit tangent direction j) + p;
         // with the hiding room, the first point at or past it where a hidden centre fits.
         double along = i * d_risk + reg.lines.length;
+        Vec2 dir = reg.direction[j];
         if (room) {
+          dir = reg.room_dir[j];
           along = i == 0 ? reg.room_first[j]
                          : next_hiding_point(reg, j, obs.obstacles, r_in, along_prev + d_risk, reg.room_stop[j]);
           if (along < 0.0) break;  // no room further along this line
           along_prev = along;
         }
-        rc.circle.c = reg.apex + reg.direction[j] * along;
+        rc.circle.c = reg.apex + dir * along;
         // eq. (risk_radius), with the speed floor; ‖c − p‖ = along.
         const double dist = distance(rc.circle.c, reg.apex);
         rc.paper_radius = risk_radius(dist, obs.v, v_obs_max, r_obs, params);
-        double r = rc.paper_radius;
+        // Braking regions: the constant part r_obs + v_obs,max·T; the speed terms go to the solver.
+        const double a = std::max(params.braking_decel, 1e-6);
+        double r = params.braking ? r_obs + v_obs_max * params.braking_delay : rc.paper_radius;
         // Cap.
         if (r > params.r_max) {
           r = params.r_max;
           rc.capped = true;
         }
         // Reaction bound: an obstacle that emerged more than T_r before step k was seen in time.
-        if (params.reachable && params.reaction_time > 0.0 && v_obs_max > 0.0) {
+        if (!params.braking && params.reachable && params.reaction_time > 0.0 && v_obs_max > 0.0) {
           const double r_react = r_obs + v_obs_max * params.reaction_time;
           if (r > r_react) {
             r = r_react;
@@ -104,7 +109,12 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
         }
         if (r < params.min_radius) continue;  // nothing meaningful left: drop
         rc.circle.r = r;
-        if (params.reachable && v_obs_max > 0.0) {
+        if (params.braking) {
+          rc.r_start = r;
+          rc.growth = 0.0;
+          rc.speed_gain = v_obs_max / a + params.braking_delay;
+          rc.speed_gain2 = 1.0 / (2.0 * a);
+        } else if (params.reachable && v_obs_max > 0.0) {
           rc.r_start = std::min(r_obs, r);
           rc.growth = v_obs_max;
         } else {

@@ -152,7 +152,8 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
         const MovingCircle& ci = br.circles[j];
         const double lam = du.circle[k][j];
         const Eigen::Vector2d dp = pk - ci.centre_at(k + 1, dt);
-        const double rk = ci.radius_at(k + 1, dt);
+        const bool by_speed = ci.speed_dependent();
+        const double rk = by_speed ? ci.radius_at(k + 1, dt, xk(kIv)) : ci.radius_at(k + 1, dt);
         const double g = rk * rk - dp.squaredNorm();
         if (g <= 0.0 && lam == 0.0) continue;  // inactive and no multiplier: contributes nothing
         const double rho = du.penalty_scale * (j < br.n_obstacles ? p.penalties.rho_obs : p.penalties.rho_risk);
@@ -163,6 +164,16 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
           const double m = lam + (active ? 2.0 * rho * g : 0.0);
           grad[k].segment<2>(kIpx) += m * dg;
           if (kHess && active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
+          if (by_speed) {
+            // ∂g/∂v = 2·r·∂r/∂v: the speed term couples v_k with the position (Gauss-Newton).
+            const double gv = 2.0 * rk * ci.radius_speed_slope(xk(kIv));
+            grad[k](kIv) += m * gv;
+            if (kHess && active) {
+              d[k](kIv, kIv) += 2.0 * rho * gv * gv;
+              d[k].block<1, 2>(kIv, kIpx) += (2.0 * rho * gv) * dg.transpose();
+              d[k].block<2, 1>(kIpx, kIv) += (2.0 * rho * gv) * dg;
+            }
+          }
         }
       }
     }
@@ -247,7 +258,7 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
-      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt) - (pk - ci.centre_at(k + 1, p.dt)).norm());
+      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt, x[k](kIv)) - (pk - ci.centre_at(k + 1, p.dt)).norm());
     }
     for (int i = 0; i < n_in; ++i) {
       const LinearRow r = input_row(p, i);
@@ -276,7 +287,7 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
-      const double rk = ci.radius_at(k + 1, p.dt);
+      const double rk = ci.radius_at(k + 1, p.dt, x[k](kIv));
       const double g = rk * rk - (pk - ci.centre_at(k + 1, p.dt)).squaredNorm();
       const double r = j < br.n_obstacles ? rho.rho_obs : rho.rho_risk;
       du.circle[k][j] = std::max(0.0, du.circle[k][j] + 2.0 * r * g);

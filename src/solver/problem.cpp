@@ -99,6 +99,15 @@ InputCheck BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius, do
   return {};
 }
 
+InputCheck BranchSpec::add_speed_risk(const Eigen::Vector2d& centre, double radius, double speed_gain,
+                                      double speed_gain2) {
+  const InputCheck c = add_risk(centre, radius, 0.0, 0.0);
+  if (!c.ok()) return c;
+  circles[n_obstacles + n_risk - 1].speed_gain = speed_gain;
+  circles[n_obstacles + n_risk - 1].speed_gain2 = speed_gain2;
+  return {};
+}
+
 InputCheck ProblemSpec::validate() const {
   // Accepts exactly the data the solver can use; the checks run in declaration order and the first
   // failure is returned.
@@ -149,7 +158,11 @@ InputCheck ProblemSpec::validate() const {
                  require(std::isfinite(m.r_start) && m.r_start >= 0.0, "r_start", m.r_start,
                          "must be finite and >= 0 m", z, j),
                  require(std::isfinite(m.growth) && m.growth >= 0.0, "growth", m.growth,
-                         "must be finite and >= 0 m/s", z, j)});
+                         "must be finite and >= 0 m/s", z, j),
+                 require(std::isfinite(m.speed_gain) && m.speed_gain >= 0.0, "speed_gain", m.speed_gain,
+                         "must be finite and >= 0 s", z, j),
+                 require(std::isfinite(m.speed_gain2) && m.speed_gain2 >= 0.0, "speed_gain2", m.speed_gain2,
+                         "must be finite and >= 0 s^2/m", z, j)});
       if (!c.ok()) return c;
     }
     c = first({require_finite(b.guidance, "guidance", z),

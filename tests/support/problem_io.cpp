@@ -23,9 +23,12 @@ void write_problems(std::ostream& f, const std::vector<RecordedProblem>& probs) 
         << '\n';
       for (int j = 0; j < b.n_circles(); ++j) {
         const MovingCircle& c = b.circles[j];
-        // A growing circle is written as "gcircle ... r r_start growth"; a fixed one as "circle ... r".
-        f << (c.growth > 0.0 ? "gcircle " : "circle ") << c.c0.transpose() << ' ' << c.vel.transpose() << ' ' << c.r;
-        if (c.growth > 0.0) f << ' ' << c.r_start << ' ' << c.growth;
+        // A growing circle is written as "gcircle ... r r_start growth", a speed-dependent one as
+        // "scircle ... r speed_gain speed_gain2"; a fixed one as "circle ... r".
+        const char* kind = c.speed_dependent() ? "scircle " : c.growth > 0.0 ? "gcircle " : "circle ";
+        f << kind << c.c0.transpose() << ' ' << c.vel.transpose() << ' ' << c.r;
+        if (c.speed_dependent()) f << ' ' << c.speed_gain << ' ' << c.speed_gain2;
+        else if (c.growth > 0.0) f << ' ' << c.r_start << ' ' << c.growth;
         f << '\n';
       }
     }
@@ -60,12 +63,15 @@ std::vector<RecordedProblem> read_problems(std::istream& f, const std::string& n
       if (!f || n_obs < 0 || n_risk < 0 || n_obs + n_risk > kMaxCirclesPerStep)
         throw std::runtime_error(name + ": bad branch record");
       for (int j = 0; j < n_obs + n_risk; ++j) {
-        if (!(f >> word) || (word != "circle" && word != "gcircle"))
-          throw std::runtime_error(name + ": expected 'circle' or 'gcircle', got '" + word + "'");
+        if (!(f >> word) || (word != "circle" && word != "gcircle" && word != "scircle"))
+          throw std::runtime_error(name + ": expected 'circle', 'gcircle' or 'scircle', got '" + word + "'");
         MovingCircle c;
         f >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
         if (word == "gcircle") f >> c.r_start >> c.growth;
-        demand_ok(j < n_obs ? b.add_obstacle(c) : b.add_risk(c.c0, c.r, c.r_start, c.growth),
+        if (word == "scircle") f >> c.speed_gain >> c.speed_gain2;
+        demand_ok(j < n_obs                ? b.add_obstacle(c)
+                  : word == "scircle"      ? b.add_speed_risk(c.c0, c.r, c.speed_gain, c.speed_gain2)
+                                           : b.add_risk(c.c0, c.r, c.r_start, c.growth),
                   name + ": problem " + std::to_string(out.size()));
       }
     }

@@ -8,6 +8,7 @@
 //   branch gx gy consensus_weight n_obstacles n_risk        (n_branches times)
 //   circle cx cy vx vy r                                    (n_obstacles + n_risk times)
 //   gcircle cx cy vx vy r r_start growth                    (in place of circle: a growing risk circle)
+//   scircle cx cy vx vy r speed_gain speed_gain2            (in place of circle: a speed-dependent one)
 #pragma once
 
 #include <iosfwd>

@@ -8,6 +8,12 @@
 // hidden obstacle and then into the next block. The risk regions then close a lane through which
 // no hidden obstacle can come.
 //
+// The rays: a point on the tangent line of the occluder's bounding circle is not hidden by the
+// occluder's box (the line misses the box), so for a box the search runs along the true edges of
+// its shadow instead, the rays from the robot through the box's outermost corners (set by
+// keep_regions_with_room in OccludedRegion::room_dir / room_start); for other shapes along the
+// tangent lines.
+//
 // A hidden obstacle is assumed to contain a disc of radius r_in around its centre (its inscribed
 // radius: the paper assumes hidden obstacles as large as the occluder, so by default r_in is the
 // occluder's inscribed radius). Its centre can be at a point q only when that disc overlaps no
@@ -36,16 +42,22 @@ namespace occnav {
 // Distance along the tangent line below which the search stops stepping, m.
 inline constexpr double kHidingStep = 0.01;
 
+// Sets region.room_dir / room_start: for a box obstacle whose bounding circle is the region's
+// occluder (obs.obstacles[region.obstacle_index]), the rays from the apex through the box's
+// outermost corners on the side of tangent line 1 (counter-clockwise) and line 2; otherwise the
+// tangent lines from their tangent points.
+void set_shadow_rays(const Observation& obs, OccludedRegion& region);
+
 // Distance from `p` to the nearest visible obstacle that blocks a hidden centre (see above), m;
 // +inf when there is none. 0 inside one.
 double hiding_clearance(const std::vector<VisibleObstacle>& obstacles, Vec2 p);
 
-// Distance from the region's apex along line j at which the line first enters a visible obstacle
+// Distance from the region's apex along ray j (OccludedRegion::room_dir) at which the line first enters a visible obstacle
 // over a positive length, at or after `from`; `until` when it enters none before `until`.
 double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
                         double from, double until);
 
-// The first distance a ∈ [from, stop) from the apex along line j whose point has clearance ≥ r_in;
+// The first distance a ∈ [from, stop) from the apex along ray j whose point has clearance ≥ r_in;
 // −1 when there is none.
 double next_hiding_point(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
                          double r_in, double from, double stop);

@@ -4,8 +4,12 @@
 // box for `forget_after` seconds, or until the robot is farther than `max_distance` from it,
 // and hands it to the planner as if visible while it is out of view. It never adds an obstacle
 // the planner has not seen, and movers are not remembered as static: an obstacle once seen moving
-// is dropped and never remembered again. (A mover seen only at rest before it starts is
-// remembered at that spot until it is seen again or forgotten: a conservative ghost.)
+// is dropped from the static map and never remembered at rest again. (A mover seen only at rest
+// before it starts is remembered at that spot until it is seen again or forgotten: a conservative
+// ghost.) A mover that leaves the view while moving is tracked for `track_time` seconds at its
+// last seen velocity, c(t) = c_seen + v·(t − t_seen) (its velocity is handed on, so the planners'
+// constant-velocity prediction continues from there), then dropped: a mover that crosses in from
+// beside the robot, outside a narrow field of view, is not forgotten the instant it leaves it.
 //
 // Off by the planners' `remember_obstacles` parameter (false) for paper-literal runs.
 #pragma once
@@ -20,6 +24,7 @@ struct ObstacleMemoryParams {
   bool enabled = true;
   double forget_after = 30.0;  // s since last seen
   double max_distance = 30.0;  // m from the robot's centre to the obstacle's bounding circle
+  double track_time = 2.0;     // s a mover is tracked after it was last seen moving (0: never)
 };
 
 class ObstacleMemory {
@@ -39,11 +44,12 @@ class ObstacleMemory {
 
  private:
   struct Entry {
-    VisibleObstacle last;  // as last seen, velocity 0
+    VisibleObstacle last;  // as last seen (static map: velocity 0; tracks: its velocity)
     double t_seen = 0.0;
   };
   ObstacleMemoryParams params_;
   std::vector<Entry> entries_;
+  std::vector<Entry> tracks_;  // movers last seen moving, with their velocity
   std::vector<int> moved_;  // ids seen moving
 };
 

@@ -84,7 +84,11 @@ struct OccludedRegion {
   // Hiding room (hiding_room.hpp), filled by keep_regions_with_room: per line, the distance from
   // the apex of the first point where a hidden obstacle's centre can be (−1: none) and where the
   // line enters a visible obstacle (the search ends there). room_known is false until then.
+  // The rays searched: for an obstacle that is a box, the true edges of its shadow (from the
+  // apex through the box's outermost corners on each side); otherwise the tangent lines.
   bool room_known = false;
+  Vec2 room_dir[2];
+  double room_start[2] = {0.0, 0.0};  // distance from the apex to the corner (or tangent point), m
   double room_first[2] = {-1.0, -1.0};
   double room_stop[2] = {0.0, 0.0};
 

@@ -80,6 +80,20 @@ struct RiskRegionParams {
   // stopped, or clear, when a hidden obstacle can reach it), weaker than the paper's circle, which
   // needs no reaction at all. See README, obstacle-dense scenes.
   double reaction_time = 0.0;
+  // Braking regions (ours; risk_model = braking; replaces the radius of eq. risk_radius and the
+  // reachable growth). Passive safety under replanning: a hidden obstacle still in the shadow is
+  // seen once its centre leaves it (Assumption 1), at the latest by the next plan, braking_delay
+  // T later; the robot then brakes at braking_decel a from its speed v to a stop. Until the robot
+  // stands, the obstacle covers v_obs,max·(T + v/a) and the robot itself v·T + v²/(2a), so the
+  // keep-out radius of a state driven into at speed v is
+  //   r(v) = r_obs + v_obs,max·T + (v_obs,max/a + T)·v + v²/(2a)
+  // (a robot that stands when the obstacle reaches it is not at fault). The constant part goes
+  // through the cap and the containment rule like any radius; the speed terms become the
+  // solver's MovingCircle::speed_gain (v_obs,max/a + T) and speed_gain2 (1/(2a)). A robot passes
+  // close to an occluder only slowly, and a standing robot always satisfies the region.
+  bool braking = false;
+  double braking_delay = 0.1;  // T, s (the caller sets its control period)
+  double braking_decel = 4.0;  // a, m/s² (the caller sets the robot's max_decel)
   // Hiding room (ours; false = the paper's centres at the tangent points, eq. centers): see above.
   // Off by default: measured on corridor seeds 1–20 it lowered cmpc0 from 17 to 14 goals (README).
   bool hiding_room = false;
@@ -101,6 +115,8 @@ struct RiskCircle {
   double growth = 0;        // radius growth, m/s (reachable sets: v_obs,max; 0: fixed radius)
   bool capped = false;      // the cap r_max was applied
   bool shrunk = false;      // the containment rule reduced the radius
+  double speed_gain = 0;    // braking regions: radius grows by speed_gain·v + speed_gain2·v², s
+  double speed_gain2 = 0;   // s²/m
 };
 
 // Risk circles for the given occluded regions and one assumed hidden-obstacle speed v_obs_max

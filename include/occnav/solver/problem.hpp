@@ -85,11 +85,24 @@ struct MovingCircle {
   // every step.
   double r_start = 0.0;  // radius at step 0, m (used only when growth > 0)
   double growth = 0.0;   // radius growth rate, m/s (≥ 0)
+  // Speed-dependent radius (braking risk regions, risk_regions.hpp): the keep-out radius of state
+  // s(k+1) adds speed_gain·v_k + speed_gain2·v_k², with v_k = u(k) the speed driven into that
+  // state (stage k's own input). Both ≥ 0; 0: the radius does not depend on the speed.
+  double speed_gain = 0.0;   // s
+  double speed_gain2 = 0.0;  // s²/m
 
   Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
   double radius_at(int step, double dt) const {
     return growth > 0.0 ? std::min(r, r_start + growth * (step * dt)) : r;
   }
+  bool speed_dependent() const { return speed_gain != 0.0 || speed_gain2 != 0.0; }
+  // radius_at plus the speed terms at speed v (negative v counts as 0), m.
+  double radius_at(int step, double dt, double v) const {
+    const double vp = v > 0.0 ? v : 0.0;
+    return radius_at(step, dt) + (speed_gain + speed_gain2 * vp) * vp;
+  }
+  // d radius / d v at speed v (0 for v ≤ 0), s.
+  double radius_speed_slope(double v) const { return v > 0.0 ? speed_gain + 2.0 * speed_gain2 * v : 0.0; }
 };
 
 // One branch z: its constraint set and its consensus weight.
@@ -116,6 +129,8 @@ struct BranchSpec {
   // Appends a static risk circle whose radius grows from r_start at `growth` m/s up to `radius`
   // (MovingCircle::radius_at). kCapacityExceeded when full (branch unchanged).
   InputCheck add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth);
+  // Appends a risk circle whose radius grows with the speed (MovingCircle::speed_gain, speed_gain2).
+  InputCheck add_speed_risk(const Eigen::Vector2d& centre, double radius, double speed_gain, double speed_gain2);
 };
 
 // Weights of eq. (cost). Exact form used (k = 0 … N−1, u(−1) = ProblemSpec::u_prev):

@@ -66,16 +66,21 @@ TEST(GrowingCircle, RecordedProblemsKeepTheGrowth) {
   probs[0].problem = testing::straight_run();
   ASSERT_TRUE(probs[0].problem.branches[0].add_risk({3.0, 1.0}, 2.5, 0.75, 0.5).ok());
   ASSERT_TRUE(probs[0].problem.branches[0].add_risk({4.0, -1.0}, 1.5).ok());
+  ASSERT_TRUE(probs[0].problem.branches[0].add_speed_risk({5.0, 0.5}, 1.25, 0.35, 0.125).ok());
   std::stringstream ss;
   write_problems(ss, probs);
   const std::vector<RecordedProblem> back = read_problems(ss, "mem");
   ASSERT_EQ(back.size(), 1u);
   const BranchSpec& b = back[0].problem.branches[0];
-  ASSERT_EQ(b.n_risk, 2);
+  ASSERT_EQ(b.n_risk, 3);
   EXPECT_EQ(b.circles[0].r, 2.5);
   EXPECT_EQ(b.circles[0].r_start, 0.75);
   EXPECT_EQ(b.circles[0].growth, 0.5);
   EXPECT_EQ(b.circles[1].growth, 0.0);
+  EXPECT_FALSE(b.circles[1].speed_dependent());
+  EXPECT_EQ(b.circles[2].r, 1.25);
+  EXPECT_EQ(b.circles[2].speed_gain, 0.35);
+  EXPECT_EQ(b.circles[2].speed_gain2, 0.125);
 }
 
 TEST(SeededStart, StartsFromTheRollOutOfTheSeedInputs) {

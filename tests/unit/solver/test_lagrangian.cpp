@@ -43,8 +43,19 @@ struct Fixture {
   }
 };
 
-void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule) {
+// Makes every risk circle of `branch` speed-dependent (braking regions, risk_regions.hpp).
+void make_speed_dependent(ProblemSpec& p, int branch) {
+  BranchSpec& b = p.branches[branch];
+  ASSERT_GT(b.n_risk, 0);
+  for (int j = b.n_obstacles; j < b.n_circles(); ++j) {
+    b.circles[j].speed_gain = 0.35;
+    b.circles[j].speed_gain2 = 0.125;
+  }
+}
+
+void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false) {
   Fixture f(branch, with_accel_limit);
+  if (speed_risk) make_speed_dependent(f.p, branch);
   const int n = f.p.horizon;
   std::array<StageVec, kMaxHorizon> grad;
   std::array<StageMat, kMaxHorizon> d, e;
@@ -71,8 +82,14 @@ TEST(Lagrangian, GradientMatchesFiniteDifferences) {
       for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) check_gradient(branch, accel, rule);
 }
 
+TEST(Lagrangian, GradientMatchesFiniteDifferencesWithSpeedDependentRisk) {
+  for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) check_gradient(2, true, rule, true);
+}
+
 TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
+  for (bool speed_risk : {false, true}) {
   Fixture f(2, true);
+  if (speed_risk) make_speed_dependent(f.p, 2);
   const int n = f.p.horizon;
   std::array<StageVec, kMaxHorizon> grad;
   std::array<StageMat, kMaxHorizon> d, e;
@@ -88,6 +105,7 @@ TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
   for (int k = 0; k < n; ++k) EXPECT_LT((d[k] - d[k].transpose()).norm(), 1e-12);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
   EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
+  }
 }
 
 TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
@@ -106,6 +124,23 @@ TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
   // A circle over the path is reported with its penetration depth, metres.
   ASSERT_TRUE(p.branches[0].add_obstacle({{x[3](kIpx), x[3](kIpy) + 0.2}, {0.0, 0.0}, 0.5}).ok());
   EXPECT_NEAR(feasibility(p, 0, x.data()).circle, 0.3, 1e-12);
+}
+
+TEST(Lagrangian, FeasibilityOfASpeedDependentCircle) {
+  ProblemSpec p = testing::straight_run();
+  std::array<StageVec, kMaxHorizon> x;
+  State s = p.s0;
+  for (int k = 0; k < p.horizon; ++k) {
+    const Input u(1.0, 0.0);
+    s = unicycle_step(s, u, p.dt);
+    x[k] << u, s;
+  }
+  // 0.7 m beside s(4) (stage 3), radius 0.5 + 0.3·v + 0.1·v² = 0.9 at v = 1 m/s: 0.2 m inside.
+  ASSERT_TRUE(p.branches[0].add_speed_risk({x[3](kIpx), x[3](kIpy) + 0.7}, 0.5, 0.3, 0.1).ok());
+  EXPECT_NEAR(feasibility(p, 0, x.data()).circle, 0.2, 1e-12);
+  // At half the speed everywhere (positions unchanged): 0.5 + 0.15 + 0.025 = 0.675 < 0.7.
+  for (int k = 0; k < p.horizon; ++k) x[k](kIv) = 0.5;
+  EXPECT_LE(feasibility(p, 0, x.data()).circle, 0.0);
 }
 
 }  // namespace
