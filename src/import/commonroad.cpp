@@ -347,16 +347,25 @@ void Importer::read_planning_problem(const pugi::xml_node& root) {
   r.start.p = scaled(position(init, "planningProblem"));
   if (const pugi::xml_node o = init.child("orientation")) r.start.theta = wrap_angle(f_.exact_or_middle(o));
   double v0 = 0.0;
-  if (const pugi::xml_node v = init.child("velocity")) v0 = f_.exact_or_middle(v) * k;
-  // The initial speed is the reference speed, unless the car starts (nearly) at rest: then
+  if (const pugi::xml_node v = init.child("velocity")) {
+    bool interval = false;
+    v0 = f_.exact_or_middle(v, &interval) * k;
+    if (interval) out_.notes.push_back("planningProblem initialState: a velocity interval is reduced to its middle, " + format_number(v0) + " m/s");
+  }
+  // The initial speed is also the reference speed, unless the car starts (nearly) at rest: then
   // occnav's default (1.8 m/s, not scaled).
   r.v_ref = v0 >= 1.0 * k ? v0 : r.v_ref;
   r.max_speed = std::max(1.25 * r.v_ref, r.v_ref + 1.0);
   r.max_accel = 3.0 * k;
   r.max_decel = 8.0 * k;
-  if (v0 > 0.0)
-    out_.unmapped.push_back("planningProblem initialState velocity " + format_number(v0) +
-                            " m/s: occnav starts at rest" + (v0 >= 1.0 * k ? " (it is the reference speed v_ref instead)" : ""));
+  // The car starts rolling along its start heading at the initial speed (format 2 start.speed),
+  // within the speeds the robot can drive: [min(0, min_speed), max_speed].
+  const double lowest = std::min(0.0, r.min_speed);
+  r.start_speed = std::clamp(v0, lowest, r.max_speed);
+  if (r.start_speed != v0)
+    out_.unmapped.push_back("planningProblem initialState velocity " + format_number(v0) + " m/s: outside the robot's speeds [" +
+                            format_number(lowest) + ", " + format_number(r.max_speed) + "] m/s, the car starts at " +
+                            format_number(r.start_speed) + " m/s");
   for (const char* extra : {"yawRate", "slipAngle", "acceleration"})
     if (init.child(extra) && f_.exact_or_middle(init.child(extra)) != 0.0)
       out_.unmapped.push_back(std::string("planningProblem initialState ") + extra + ": not modelled");

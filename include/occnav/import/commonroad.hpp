@@ -10,9 +10,10 @@
 //   dynamicObstacle,
 //   2018b dynamic obstacle -> trajectory movers (waypoints every timeStepSize with headings),
 //                        started at time 0 (trigger kind time)
-//   planningProblem   -> start pose (at rest; the initial speed becomes v_ref) and goal (a region:
-//                        box, polygon, the lanelet's convex hull; a circle: point and tolerance;
-//                        orientation interval: heading and tolerance)
+//   planningProblem   -> start pose; start speed: the initial velocity (clamped to the robot's
+//                        speed range, reported when clamped), which is also v_ref unless below
+//                        1 m/s x scale; goal (a region: box, polygon, the lanelet's convex hull;
+//                        a circle: point and tolerance; orientation interval: heading and tolerance)
 //   reference path    -> centre lines of the lanelets from the start's lanelet to a goal lanelet
 //                        (breadth-first over successors and same-direction neighbours)
 // What is not mapped (traffic signs and lights, intersections, time and speed goals, set-based

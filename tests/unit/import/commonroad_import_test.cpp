@@ -83,11 +83,12 @@ TEST(CommonRoadImport, Tutorial12CountsShapesPositionsTimes) {
   EXPECT_DOUBLE_EQ(m42.points[1].x, 4.5499419);
   EXPECT_DOUBLE_EQ(m42.points[1].y, 3.4939953);
   EXPECT_DOUBLE_EQ(m42.headings[1], -0.010443472);
-  // <planningProblem id="100">: initial (15, 0), orientation 0, velocity 22 (-> v_ref, start at rest).
+  // <planningProblem id="100">: initial (15, 0), orientation 0, velocity 22 (the start speed and v_ref).
   EXPECT_DOUBLE_EQ(s.robot.start.p.x, 15.0);
   EXPECT_DOUBLE_EQ(s.robot.start.p.y, 0.0);
   EXPECT_DOUBLE_EQ(s.robot.v_ref, 22.0);
-  EXPECT_TRUE(any_contains(imp.unmapped, "velocity 22 m/s"));
+  EXPECT_DOUBLE_EQ(s.robot.start_speed, 22.0);
+  EXPECT_FALSE(any_contains(imp.unmapped, "initialState velocity"));
   // Goal: lanelet 1 (x 0..199, y -1.75..1.75) contains the start, so its centre (99.5, 0).
   EXPECT_FALSE(s.robot.goal_region.has_value());
   EXPECT_DOUBLE_EQ(s.robot.goal.x, 99.5);
@@ -202,12 +203,81 @@ TEST(CommonRoadImport, ScaleMultipliesLengthsNotTimes) {
   EXPECT_NEAR(imp.scenario.robot.v_ref, 2.2, 1e-12);
 }
 
+// The planning problem's <initialState><velocity><exact> of each shipped file, as read from the XML.
+TEST(CommonRoadImport, InitialVelocityIsTheStartSpeed) {
+  struct Case {
+    const char* file;
+    const char* planning_problem;
+    double velocity;
+  };
+  const Case cases[] = {{"ZAM_Tutorial-1_1_T-1.xml", "100", 22.0},  {"ZAM_Tutorial-1_2_T-1.xml", "100", 22.0},
+                        {"ZAM_Loading_Bay-1_1_T.xml", "100", 1.5},  {"ZAM_Loading_Bay-1_1_T.xml", "111", 1.5},
+                        {"DEU_A9-3_1_T-1.xml", "1", 28.2656},       {"USA_Peach-4_8_T-1.xml", "603", 0.012192},
+                        {"test_reading_planning_problem.xml", "1000", 0.1}};
+  for (const Case& c : cases) {
+    CommonRoadOptions o;
+    o.planning_problem = c.planning_problem;
+    const CommonRoadImport imp = import_commonroad_file(data(c.file), o);
+    const RobotSpec& r = imp.scenario.robot;
+    EXPECT_DOUBLE_EQ(r.start_speed, c.velocity) << c.file;
+    // At least 1 m/s it is the reference speed too; below, v_ref is occnav's 1.8 m/s. max_speed is
+    // max(1.25 v_ref, v_ref + 1), so none of these is clamped.
+    EXPECT_DOUBLE_EQ(r.v_ref, c.velocity >= 1.0 ? c.velocity : 1.8) << c.file;
+    EXPECT_LE(r.start_speed, r.max_speed) << c.file;
+    EXPECT_FALSE(any_contains(imp.unmapped, "initialState velocity")) << c.file;
+  }
+  // --scale multiplies speeds like lengths (times are unchanged): 22 m/s at scale 0.1 is 2.2 m/s.
+  CommonRoadOptions tenth;
+  tenth.scale = 0.1;
+  EXPECT_NEAR(import_commonroad_file(data("ZAM_Tutorial-1_2_T-1.xml"), tenth).scenario.robot.start_speed, 2.2, 1e-12);
+}
+
+// A planning problem at the origin heading along x with the given <velocity> content, the goal a
+// circle of radius 1 at (30, 0).
+std::string planning_problem_with_velocity(const std::string& velocity) {
+  return "<commonRoad timeStepSize=\"0.1\" commonRoadVersion=\"2020a\">\n"
+         "  <planningProblem id=\"1\">\n    <initialState>\n"
+         "      <position><point><x>0</x><y>0</y></point></position>\n"
+         "      <orientation><exact>0</exact></orientation>\n"
+         "      <velocity>" + velocity + "</velocity>\n"
+         "    </initialState>\n"
+         "    <goalState><position><circle><radius>1</radius><center><x>30</x><y>0</y></center></circle></position></goalState>\n"
+         "  </planningProblem>\n</commonRoad>\n";
+}
+
+TEST(CommonRoadImport, InitialVelocityOutsideTheSpeedRangeIsClampedAndReported) {
+  // -3 m/s (reversing): below 1 m/s, so v_ref = 1.8 and max_speed = max(1.25 * 1.8, 1.8 + 1) = 2.8;
+  // min_speed is 0, so the car starts at 0.
+  const CommonRoadImport back = import_commonroad_text(planning_problem_with_velocity("<exact>-3</exact>"), "v.xml", {});
+  EXPECT_DOUBLE_EQ(back.scenario.robot.max_speed, 2.8);
+  EXPECT_DOUBLE_EQ(back.scenario.robot.start_speed, 0.0);
+  EXPECT_TRUE(any_contains(back.unmapped, "initialState velocity -3 m/s: outside the robot's speeds [0, 2.8] m/s, the car starts at 0 m/s"));
+  // 0.9 m/s at scale 5 is 4.5 m/s, below the 5 m/s (1 m/s x scale) rest threshold: v_ref stays 1.8,
+  // max_speed 2.8, and 4.5 is clamped to 2.8.
+  CommonRoadOptions five;
+  five.scale = 5.0;
+  const CommonRoadImport fast = import_commonroad_text(planning_problem_with_velocity("<exact>0.9</exact>"), "v.xml", five);
+  EXPECT_DOUBLE_EQ(fast.scenario.robot.v_ref, 1.8);
+  EXPECT_DOUBLE_EQ(fast.scenario.robot.start_speed, 2.8);
+  EXPECT_TRUE(any_contains(fast.unmapped, "initialState velocity 4.5 m/s: outside the robot's speeds [0, 2.8] m/s"));
+  // An interval [1, 3] is its middle, 2 m/s (noted), within [0, max(2.5, 3)].
+  const CommonRoadImport mid = import_commonroad_text(
+      planning_problem_with_velocity("<intervalStart>1</intervalStart><intervalEnd>3</intervalEnd>"), "v.xml", {});
+  EXPECT_DOUBLE_EQ(mid.scenario.robot.start_speed, 2.0);
+  EXPECT_DOUBLE_EQ(mid.scenario.robot.max_speed, 3.0);
+  EXPECT_TRUE(any_contains(mid.notes, "velocity interval is reduced to its middle, 2 m/s"));
+  EXPECT_FALSE(any_contains(mid.unmapped, "initialState velocity"));
+}
+
 TEST(CommonRoadImport, YamlLoadsBackToTheSameScene) {
   const CommonRoadImport imp = import_commonroad_file(data("ZAM_Tutorial-1_2_T-1.xml"), {});
   const std::string yaml = commonroad_import_yaml(imp, "ZAM_Tutorial-1_2_T-1.xml");
   EXPECT_NE(yaml.find("# hidden at start: dynamic-42"), std::string::npos);
   EXPECT_NE(yaml.find("# unmapped:"), std::string::npos);
+  // The start speed is written as format 2 `start.speed` and read back.
+  EXPECT_NE(yaml.find(", speed: 22}"), std::string::npos);
   const Scenario back = load_scenario_text(yaml, "t.yaml");
+  EXPECT_DOUBLE_EQ(back.robot.start_speed, 22.0);
   ASSERT_EQ(back.obstacles.size(), imp.scenario.obstacles.size());
   EXPECT_EQ(scenario_to_yaml(back), scenario_to_yaml(imp.scenario));
 }
@@ -253,6 +323,9 @@ TEST(CommonRoadImport, EveryPlannerRunsOnAnImportedScene) {
     const EpisodeResult r = run_episode(imp.scenario, eo);
     EXPECT_EQ(r.status, "ok") << info.name;
     EXPECT_GT(r.record.trace.size(), 10u) << info.name;
+    // The car rolls in at the planning problem's initial velocity, 22 m/s.
+    ASSERT_FALSE(r.record.trace.empty());
+    EXPECT_DOUBLE_EQ(r.record.trace.front().v, 22.0) << info.name;
   }
 }
 
