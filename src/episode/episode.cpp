@@ -27,7 +27,7 @@ namespace {
 struct EpisodeState {
   long physics_step = 0;          // physics steps taken
   int control_step = 0;           // control steps taken (plan() calls)
-  double prev_v_lat = 0.0;        // lateral velocity at the previous control step (car starts at rest)
+  double prev_v_lat = 0.0;        // lateral velocity at the previous control step (before t = 0: the start's)
   std::vector<char> visible;      // visibility per obstacle at the last control step
   std::vector<char> seen;         // seen at least once
   std::vector<char> triggered;    // mover started
@@ -258,6 +258,9 @@ EpisodeSim::EpisodeSim(const Scenario& scenario, std::uint64_t seed, const Episo
   m.control_dt = m.dt * static_cast<double>(m.substeps);
   m.max_physics_steps = std::lround(std::ceil(sim.time_limit / m.dt - 1e-9));
   m.vehicle.reset(scenario.robot.start, scenario.robot.start_speed);
+  // A car that starts rolling (start.speed) had its start velocity before t = 0, so a_lat at t = 0
+  // is measured from it, not from rest (0 for a car at rest, as before).
+  m.st.prev_v_lat = dot(m.vehicle.state().velocity, perp(m.path_frame.tangent(scenario.robot.start.p)));
   // Format 2 `visible` triggers ask perception (never called for a scene without them).
   m.world.set_visibility_test([&m](const Pose& pose, int i) { return m.perception.is_visible(pose, i); });
 

@@ -161,6 +161,24 @@ PlannerInfo still_info(double default_speed) {
   return info;
 }
 
+TEST(EpisodeSim, RollingStartHasNoLateralAccelerationAtTimeZero) {
+  // Start at 2 m/s heading 30 deg off the path (along x): v_lat(0) = 2 sin 30 deg = 1 m/s. The car
+  // had that velocity before t = 0, so a_lat(0) is 0; from rest it would read 1 m/s x 10 Hz = 10 m/s^2.
+  Scenario s = test::straight_road("rolling", 20.0);
+  s.format = 2;
+  s.robot.start.theta = kPi / 6.0;
+  s.robot.start_speed = 2.0;
+  EpisodeOptions o;
+  o.planner = "tracker";
+  const EpisodeResult r = run_episode(s, o);
+  ASSERT_GE(r.record.trace.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.record.trace[0].v, 2.0);
+  EXPECT_NEAR(r.record.trace[0].v_lat, 1.0, 1e-12);
+  EXPECT_EQ(r.record.trace[0].a_lat, 0.0);
+  // Later rows are the backward difference as always.
+  EXPECT_DOUBLE_EQ(r.record.trace[1].a_lat, (r.record.trace[1].v_lat - r.record.trace[0].v_lat) * s.sim.control_rate);
+}
+
 TEST(ExternalPlanners, RegisterReplaceAndRefuse) {
   const std::size_t before = planner_registry().size();
   register_external_planner(still_info(0.0));
