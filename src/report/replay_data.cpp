@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "occnav/episode/result_io.hpp"
+#include "occnav/render/obstacle_shape.hpp"
 #include "occnav/render/renderer.hpp"
 #include "occnav/report/html_report.hpp"
 #include "occnav/scenario/loader.hpp"
@@ -111,6 +112,28 @@ json replay_data(const ReplayEpisode& e) {
   for (Vec2 p : s.reference_path) path.push_back(r3(p.x)), path.push_back(r3(p.y));
   json names = json::array();
   for (const auto& o : s.obstacles) names.push_back(o.name);
+  // Each obstacle's shape in the frame of its bounding box (what the steps record): null for a
+  // box; else its pieces, a circle as {c: [x, y], r} and a convex polygon as {p: [x0, y0, ...]}.
+  json shapes = json::array();
+  std::vector<ShapePiece> pieces;
+  for (const auto& o : s.obstacles) {
+    if (o.shape.kind == ShapeSpec::Kind::kBox) {
+      shapes.push_back(nullptr);
+      continue;
+    }
+    shape_pieces_in_bounds_frame(o, pieces);
+    json list = json::array();
+    for (const ShapePiece& p : pieces) {
+      if (p.is_circle) {
+        list.push_back({{"c", xy(p.circle.c)}, {"r", r3(p.circle.r)}});
+        continue;
+      }
+      json pts = json::array();
+      for (Vec2 q : p.polygon) pts.push_back(r3(q.x)), pts.push_back(r3(q.y));
+      list.push_back({{"p", pts}});
+    }
+    shapes.push_back({{"kind", o.shape.kind == ShapeSpec::Kind::kWall ? "wall" : "convex"}, {"pieces", list}});
+  }
   json steps = json::array();
   RenderOptions defaults;
   const PathFrame frame(s.reference_path);  // the lateral metrics' frame, for the viewer's arrow
@@ -174,6 +197,7 @@ json replay_data(const ReplayEpisode& e) {
             {"goal_tolerance", s.robot.goal_tolerance},
             {"reference_path", path},
             {"obstacles", names},
+            {"shapes", shapes},
             {"sensor_range", s.sensor.range}}},
           {"follow_extent", defaults.follow_extent},
           {"follow_ahead", defaults.follow_ahead},

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "occnav/render/obstacle_shape.hpp"
 #include "occnav/render/renderer.hpp"
 #include "occnav/scenario/path_frame.hpp"
 
@@ -145,6 +146,53 @@ void draw_swatch(DrawList& dl, const LegendEntry& e, Vec2 tl, double sw, double 
   }
 }
 
+// One obstacle as its shape (a box, a circle, a convex polygon, a wall's thick segments), filled
+// and outlined. `spec` is null when the step has more obstacles than the scenario: its box then.
+void draw_obstacle(DrawList& dl, const View& v, const ObstacleSpec* spec, const RecordedObstacle& ob, Rgba fill,
+                   Rgba edge, double edge_width) {
+  if (!spec || spec->shape.kind == ShapeSpec::Kind::kBox) {
+    Vec2 q[4];
+    box_px(v, ob.box, q);
+    dl.convex_polygon(q, fill);
+    dl.polyline(q, edge_width, edge, true);
+    return;
+  }
+  std::vector<ShapePiece> pieces;
+  shape_pieces(*spec, shape_origin_from_bounds(*spec, ob.box), pieces);
+  if (spec->shape.kind == ShapeSpec::Kind::kWall) {
+    // Every segment's outline first, then every fill over them: the overlapping segments at the
+    // joints read as one band, outlined outside only.
+    for (const ShapePiece& p : pieces) dl.polyline(to_px(v, p.polygon), edge_width, edge, true);
+    for (const ShapePiece& p : pieces) dl.convex_polygon(to_px(v, p.polygon), fill);
+    return;
+  }
+  for (const ShapePiece& p : pieces) {
+    if (p.is_circle) {
+      dl.disc(v.px(p.circle.c), p.circle.r * v.scale, fill);
+      dl.circle_outline(v.px(p.circle.c), p.circle.r * v.scale, edge_width, edge);
+    } else {
+      const std::vector<Vec2> q = to_px(v, p.polygon);
+      dl.convex_polygon(q, fill);
+      dl.polyline(q, edge_width, edge, true);
+    }
+  }
+}
+
+// Where an obstacle's name goes and the room it has there, m: the box's centre and its smaller
+// side; a circle's centre and 0.7 of its diameter; a polygon's vertex mean and 0.6 of its box's
+// smaller side; a wall's longest segment's middle and its thickness.
+void label_place(const ObstacleSpec* spec, const RecordedObstacle& ob, Vec2& at, double& room) {
+  at = ob.box.c;
+  room = std::min(ob.box.size.x, ob.box.size.y);
+  if (!spec || spec->shape.kind == ShapeSpec::Kind::kBox) return;
+  at = shape_reference_point(*spec, shape_origin_from_bounds(*spec, ob.box));
+  switch (spec->shape.kind) {
+    case ShapeSpec::Kind::kCircle: room = 1.4 * spec->shape.radius; break;
+    case ShapeSpec::Kind::kPolygon: room *= 0.6; break;
+    default: room = spec->shape.thickness; break;
+  }
+}
+
 // A white panel with a thin border.
 void panel(DrawList& dl, Vec2 tl, Vec2 br, const Style& st) {
   dl.rect(tl, br, kPanel);
@@ -216,24 +264,29 @@ DrawList compose_snapshot(const SnapshotScene& scene, const RenderOptions& o) {
   }
 
   // Obstacles: hidden ones light grey below, visible ones dark grey.
+  const auto spec_of = [&](std::size_t i) {
+    return i < scene.scenario.obstacles.size() ? &scene.scenario.obstacles[i] : nullptr;
+  };
   for (int pass = 0; pass < 2; ++pass)
-    for (const RecordedObstacle& ob : step.obstacles) {
+    for (std::size_t i = 0; i < step.obstacles.size(); ++i) {
+      const RecordedObstacle& ob = step.obstacles[i];
       if (ob.visible != (pass == 1)) continue;
-      Vec2 q[4];
-      box_px(v, ob.box, q);
-      dl.convex_polygon(q, ob.visible ? palette::kVisibleObstacle : palette::kHiddenObstacle);
-      dl.polyline(q, std::max(1.0, 0.6 * st.line), ob.visible ? kVisibleEdge : kHiddenEdge, true);
+      draw_obstacle(dl, v, spec_of(i), ob, ob.visible ? palette::kVisibleObstacle : palette::kHiddenObstacle,
+                    ob.visible ? kVisibleEdge : kHiddenEdge, std::max(1.0, 0.6 * st.line));
     }
 
-  // Obstacle names (the scenario's, e.g. "Obs3" as in the paper's Fig. 3), centred on each box.
+  // Obstacle names (the scenario's, e.g. "Obs3" as in the paper's Fig. 3), centred on each shape.
   if (o.obstacle_labels) {
     const double size = std::max(9.0, 0.75 * st.font);
     for (std::size_t i = 0; i < step.obstacles.size() && i < scene.scenario.obstacles.size(); ++i) {
       const std::string& name = scene.scenario.obstacles[i].name;
       const RecordedObstacle& ob = step.obstacles[i];
       const double w = DrawList::text_width(name, size);
-      if (name.empty() || w > 0.95 * std::min(ob.box.size.x, ob.box.size.y) * v.scale) continue;  // would not fit
-      const Vec2 c = v.px(ob.box.c);
+      Vec2 at;
+      double room = 0.0;
+      label_place(spec_of(i), ob, at, room);
+      if (name.empty() || w > 0.95 * room * v.scale) continue;  // would not fit
+      const Vec2 c = v.px(at);
       const double baseline = c.y + 0.5 * (DrawList::text_ascent(size) - DrawList::text_descent(size));
       dl.text(name, {std::round(c.x - 0.5 * w), std::round(baseline)}, size,
               ob.visible ? Rgba{245, 245, 245, 255} : Rgba{105, 105, 105, 255});

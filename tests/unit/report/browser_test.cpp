@@ -18,6 +18,7 @@
 
 #include "../cli/occnav_process.hpp"
 #include "chromium.hpp"
+#include "occnav/core/geometry.hpp"
 #include "occnav/render/image.hpp"
 
 namespace occnav {
@@ -221,6 +222,40 @@ TEST_F(Browser, ScreenshotMatchesTheSnapshot) {
       EXPECT_NEAR(static_cast<double>(pb.n) / pa.n, 1.0, ratio) << name << ": " << pb.n << " vs " << pa.n;
     }
   }
+}
+
+// The replay draws format 2 shapes as themselves: in a screenshot of the bundled example at
+// t = 0, points on each shape are obstacle grey and points inside its bounding box but off the
+// shape are not (the points are worked out from the example's definitions).
+TEST_F(Browser, ReplayDrawsShapesNotBoxes) {
+  const std::string example = std::string(OCCNAV_SOURCE_DIR) + "/scenarios/format2-examples/shapes-and-motions.yaml";
+  const auto run = run_occnav({"run", example, "--planner", "cmpc", "--out", (scratch_ / "run").string()}, scratch_);
+  ASSERT_EQ(run.code(), 0) << run.text;
+  const auto rep = run_occnav({"report", (scratch_ / "run").string()}, scratch_);
+  ASSERT_EQ(rep.code(), 0) << rep.text;
+  const fs::path shot = scratch_ / "shapes.png";
+  const auto r = run_chromium(url(scratch_ / "run" / "report.html", "shot&t=0&view=18,0,36&w=1200&h=400"),
+                              {"--screenshot=" + shot.string(), "--window-size=1200,400"}, scratch_, 1500);
+  ASSERT_TRUE(r.ok) << r.log;
+  for (const auto& line : console_lines(r)) ADD_FAILURE() << "console: " << line;
+  const Image img = read_png(shot.string());
+  ASSERT_EQ(img.width, 1200);
+  const double k = 1200.0 / 36.0;  // px per m; x 0..36, y -6..6
+  const auto at = [&](Vec2 p) { return img.at(static_cast<int>(600 + (p.x - 18.0) * k), static_cast<int>(200 - p.y * k)); };
+  const auto near = [](Rgba a, Rgba b) { return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}) <= 8; };
+  const auto grey = [&](Rgba c) { return near(c, {85, 85, 85, 255}) || near(c, {205, 205, 205, 255}); };
+  const auto light = [](Rgba c) { return c.r > 230 && c.g > 230 && c.b > 230; };  // background or grid
+  // pillar: circle r 0.5 at (8, 2.2); (8.42, 2.62) is 0.59 m from its centre.
+  EXPECT_TRUE(grey(at({8.0, 2.2})));
+  EXPECT_TRUE(light(at({8.42, 2.62})));
+  // building at (15, 3.2), vertices (-1.5,-1) (1.5,-1) (1.5,1) (-1.5,1.5): local (1.3, 1.4) is
+  // above its top edge (y = 1.033 there).
+  EXPECT_TRUE(grey(at({15.0, 3.2})));
+  EXPECT_TRUE(light(at({16.3, 4.6})));
+  // kerb: 0.2 thick along y = -2.5 (x 2..20), then down to y = -3.5: its box reaches y = -3.64.
+  EXPECT_TRUE(grey(at({10.3, -2.5})));
+  EXPECT_TRUE(light(at({10.3, -3.2})));
+  EXPECT_TRUE(grey(at({31.3, -3.5})));
 }
 
 TEST_F(Browser, NotableEpisodesLinkToReplays) {

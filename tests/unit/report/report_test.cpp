@@ -2,11 +2,13 @@
 // has always shown), HTML escaping, the viewer's data, and which episodes count as notable.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "occnav/report/html_report.hpp"
 #include "occnav/report/notable.hpp"
 #include "occnav/report/report_summary.hpp"
+#include "occnav/scenario/shape.hpp"
 
 namespace occnav {
 namespace {
@@ -90,6 +92,84 @@ TEST(Report, ReplayDataKeepsEveryStep) {
   std::string data = script.substr(head.size(), script.size() - head.size() - tail.size());
   for (std::size_t i = data.find("<\\/"); i != std::string::npos; i = data.find("<\\/", i)) data.erase(i + 1, 1);
   EXPECT_EQ(nlohmann::json::parse(data), replay_data(e));
+}
+
+// The viewer draws each obstacle as its shape: the pieces in scene.shapes, placed by the step's
+// recorded box, land where the shape's definition puts them (worked out here by hand).
+TEST(Report, ReplayDataCarriesEachShape) {
+  ReplayEpisode e;
+  e.scenario.format = 2;
+  e.scenario.robot.goal = {10.0, 0.0};
+  e.scenario.reference_path = {{0.0, 0.0}, {10.0, 0.0}};
+  ObstacleSpec box, circle, polygon, wall;
+  box.name = "box";
+  box.box = {{5.0, 1.0}, {1.5, 1.5}, 0.0};
+  circle.name = "circle";
+  circle.shape.kind = ShapeSpec::Kind::kCircle;
+  circle.shape.radius = 0.5;
+  circle.box.c = {2.0, 3.0};
+  polygon.name = "polygon";
+  polygon.shape.kind = ShapeSpec::Kind::kPolygon;
+  polygon.shape.points = {{0.0, 0.0}, {2.0, 0.0}, {0.0, 1.0}};  // bounding box centre (1, 0.5)
+  polygon.box = {{6.0, -2.0}, {}, kPi / 2.0};
+  wall.name = "wall";
+  wall.shape.kind = ShapeSpec::Kind::kWall;
+  wall.shape.thickness = 0.2;
+  wall.shape.points = {{0.0, -4.0}, {3.0, -4.0}, {3.0, -1.0}};
+  for (ObstacleSpec* o : {&circle, &polygon, &wall}) {
+    Vec2 offset;
+    shape_local_bounds(o->shape, o->box.size, offset, o->box.size);
+  }
+  e.scenario.obstacles = {box, circle, polygon, wall};
+  RecordedStep st;
+  for (const ObstacleSpec& o : e.scenario.obstacles) st.obstacles.push_back({shape_bounds(o, obstacle_origin(o)), true, false});
+  e.record.steps.push_back(st);
+  const auto j = replay_data(e);
+  const auto& shapes = j["scene"]["shapes"];
+  ASSERT_EQ(shapes.size(), 4u);
+  EXPECT_TRUE(shapes[0].is_null());  // a box: the recorded box itself
+  // World point of local point (x, y) of obstacle i's box frame, with the step's box.
+  const auto world = [&](int i, double x, double y) {
+    const auto& o = j["steps"][0]["o"][i];
+    const double c = std::cos(o[4].get<double>()), s = std::sin(o[4].get<double>());
+    return Vec2{o[0].get<double>() + c * x - s * y, o[1].get<double>() + s * x + c * y};
+  };
+  const double tol = 3e-3;  // the data is rounded to 1 mm
+  // Circle: one piece, radius 0.5, centred (2, 3).
+  ASSERT_EQ(shapes[1]["pieces"].size(), 1u);
+  const auto& pc = shapes[1]["pieces"][0];
+  EXPECT_NEAR(pc["r"].get<double>(), 0.5, tol);
+  const Vec2 cc = world(1, pc["c"][0].get<double>(), pc["c"][1].get<double>());
+  EXPECT_NEAR(cc.x, 2.0, tol);
+  EXPECT_NEAR(cc.y, 3.0, tol);
+  // Polygon turned by 90 deg about (6, -2): (x, y) -> (6 - y, -2 + x): (6, -2), (6, 0), (5, -2).
+  EXPECT_EQ(shapes[2]["kind"], "convex");
+  const auto& pp = shapes[2]["pieces"][0]["p"];
+  ASSERT_EQ(pp.size(), 6u);
+  const Vec2 expect_poly[3] = {{6.0, -2.0}, {6.0, 0.0}, {5.0, -2.0}};
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 w = world(2, pp[2 * k].get<double>(), pp[2 * k + 1].get<double>());
+    EXPECT_NEAR(w.x, expect_poly[k].x, tol) << k;
+    EXPECT_NEAR(w.y, expect_poly[k].y, tol) << k;
+  }
+  // Wall: two segments of thickness 0.2 with square caps: x -0.1..3.1 by y -4.1..-3.9, and
+  // x 2.9..3.1 by y -4.1..-0.9.
+  EXPECT_EQ(shapes[3]["kind"], "wall");
+  ASSERT_EQ(shapes[3]["pieces"].size(), 2u);
+  const double lo[2][2] = {{-0.1, -4.1}, {2.9, -4.1}}, hi[2][2] = {{3.1, -3.9}, {3.1, -0.9}};
+  for (int seg = 0; seg < 2; ++seg) {
+    const auto& p = shapes[3]["pieces"][seg]["p"];
+    ASSERT_EQ(p.size(), 8u);
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 w = world(3, p[2 * k].get<double>(), p[2 * k + 1].get<double>());
+      x0 = std::min(x0, w.x), y0 = std::min(y0, w.y), x1 = std::max(x1, w.x), y1 = std::max(y1, w.y);
+    }
+    EXPECT_NEAR(x0, lo[seg][0], tol) << seg;
+    EXPECT_NEAR(y0, lo[seg][1], tol) << seg;
+    EXPECT_NEAR(x1, hi[seg][0], tol) << seg;
+    EXPECT_NEAR(y1, hi[seg][1], tol) << seg;
+  }
 }
 
 EpisodeRow row(const std::string& id, const std::string& planner, double collision, double success, double duration,
