@@ -24,6 +24,8 @@ using commonroad::XmlFile;
 
 // CommonRoad's default ego vehicle (vehicle type 2), m.
 constexpr double kEgoLength = 4.508, kEgoWidth = 1.610, kEgoWheelbase = 2.578;
+// The fastest speed limit a scenario may have (validate_scenario's), m/s: a faster import is capped.
+constexpr double kSpeedLimit = 100.0;
 
 struct Lanelet {
   std::string id;
@@ -355,7 +357,13 @@ void Importer::read_planning_problem(const pugi::xml_node& root) {
   // The initial speed is also the reference speed, unless the car starts (nearly) at rest: then
   // occnav's default (1.8 m/s, not scaled).
   r.v_ref = v0 >= 1.0 * k ? v0 : r.v_ref;
-  r.max_speed = std::max(1.25 * r.v_ref, r.v_ref + 1.0);
+  r.max_speed = std::min(kSpeedLimit, std::max(1.25 * r.v_ref, r.v_ref + 1.0));
+  if (r.v_ref > r.max_speed) {
+    out_.unmapped.push_back("planningProblem initialState velocity " + format_number(v0) + " m/s: above the " +
+                            format_number(kSpeedLimit) + " m/s a scenario allows, v_ref and max_speed are " +
+                            format_number(kSpeedLimit) + " m/s");
+    r.v_ref = r.max_speed;
+  }
   r.max_accel = 3.0 * k;
   r.max_decel = 8.0 * k;
   // The car starts rolling along its start heading at the initial speed (format 2 start.speed),

@@ -12,7 +12,7 @@
 //                        started at time 0 (trigger kind time)
 //   planningProblem   -> start pose; start speed: the initial velocity (clamped to the robot's
 //                        speed range, reported when clamped), which is also v_ref unless below
-//                        1 m/s x scale; goal (a region: box, polygon, the lanelet's convex hull;
+//                        1 m/s x scale (v_ref and max_speed capped at 100 m/s, reported); goal (a region: box, polygon, the lanelet's convex hull;
 //                        a circle: point and tolerance; orientation interval: heading and tolerance)
 //   reference path    -> centre lines of the lanelets from the start's lanelet to a goal lanelet
 //                        (breadth-first over successors and same-direction neighbours)

@@ -260,6 +260,14 @@ TEST(CommonRoadImport, InitialVelocityOutsideTheSpeedRangeIsClampedAndReported) 
   EXPECT_DOUBLE_EQ(fast.scenario.robot.v_ref, 1.8);
   EXPECT_DOUBLE_EQ(fast.scenario.robot.start_speed, 2.8);
   EXPECT_TRUE(any_contains(fast.unmapped, "initialState velocity 4.5 m/s: outside the robot's speeds [0, 2.8] m/s"));
+  // 120 m/s is above the 100 m/s any scenario speed limit may be: v_ref and max_speed are 100, and
+  // the car starts at 100 m/s; both reported.
+  const CommonRoadImport racer = import_commonroad_text(planning_problem_with_velocity("<exact>120</exact>"), "v.xml", {});
+  EXPECT_DOUBLE_EQ(racer.scenario.robot.max_speed, 100.0);
+  EXPECT_DOUBLE_EQ(racer.scenario.robot.v_ref, 100.0);
+  EXPECT_DOUBLE_EQ(racer.scenario.robot.start_speed, 100.0);
+  EXPECT_TRUE(any_contains(racer.unmapped, "velocity 120 m/s: above the 100 m/s a scenario allows, v_ref and max_speed are 100 m/s"));
+  EXPECT_TRUE(any_contains(racer.unmapped, "velocity 120 m/s: outside the robot's speeds [0, 100] m/s, the car starts at 100 m/s"));
   // An interval [1, 3] is its middle, 2 m/s (noted), within [0, max(2.5, 3)].
   const CommonRoadImport mid = import_commonroad_text(
       planning_problem_with_velocity("<intervalStart>1</intervalStart><intervalEnd>3</intervalEnd>"), "v.xml", {});
