@@ -1,5 +1,6 @@
 // The short-term obstacle memory: keeps static obstacles seen, forgets after its time and
-// distance, never keeps an obstacle seen moving, and adds nothing that is in view.
+// distance, never keeps an obstacle seen moving as static (it tracks it for a while at its last
+// velocity instead), and adds nothing that is in view.
 #include <gtest/gtest.h>
 
 #include "occnav/planning/obstacle_memory.hpp"
@@ -56,8 +57,37 @@ TEST(ObstacleMemory, NeverRemembersAMoverAsStatic) {
   EXPECT_FALSE(m.remembers(7));
   m.update(at(2.0, {3, 0}, {seen(7, {6, -1.5})}));        // stopped again: still not remembered
   EXPECT_FALSE(m.remembers(7));
-  const Observation empty = at(3.0, {4, 0}, {});
-  EXPECT_TRUE(m.augment(empty, out).obstacles.empty());
+  // Only its track: standing where last seen, for track_time (2 s), then gone.
+  const Observation soon = at(3.0, {4, 0}, {});
+  m.update(soon);
+  ASSERT_EQ(m.augment(soon, out).obstacles.size(), 1u);
+  EXPECT_EQ(out.obstacles[0].box.c, (Vec2{6, -1.5}));
+  const Observation later = at(4.5, {4, 0}, {});
+  m.update(later);
+  EXPECT_TRUE(m.augment(later, out).obstacles.empty());
+}
+
+TEST(ObstacleMemory, TracksAMoverThatLeavesTheViewAtItsLastVelocity) {
+  ObstacleMemory m;  // track_time 2 s
+  Observation out;
+  m.update(at(1.0, {2, 0}, {seen(7, {6, 1.5}, {0, -0.8})}));  // seen moving
+  const Observation gone = at(2.5, {3, 0}, {});              // out of view 1.5 s later
+  m.update(gone);
+  const Observation& aug = m.augment(gone, out);
+  ASSERT_EQ(aug.obstacles.size(), 1u);
+  // 1.5 s at (0, −0.8) m/s from (6, 1.5): (6, 0.3), velocity kept for the planners' prediction.
+  EXPECT_NEAR(aug.obstacles[0].box.c.x, 6.0, 1e-12);
+  EXPECT_NEAR(aug.obstacles[0].box.c.y, 0.3, 1e-12);
+  EXPECT_NEAR(aug.obstacles[0].bound.c.y, 0.3, 1e-12);
+  EXPECT_EQ(aug.obstacles[0].velocity, (Vec2{0, -0.8}));
+  // Back in view: the observation wins, no duplicate.
+  const Observation back = at(2.6, {3, 0}, {seen(7, {6, 0.2}, {0, -0.8})});
+  m.update(back);
+  EXPECT_EQ(m.augment(back, out).obstacles.size(), 1u);
+  // 2 s after it was last seen: dropped.
+  const Observation late = at(4.7, {3, 0}, {});
+  m.update(late);
+  EXPECT_TRUE(m.augment(late, out).obstacles.empty());
 }
 
 TEST(ObstacleMemory, OffAddsNothing) {

@@ -108,15 +108,20 @@ TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
   }
 }
 
-TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
-  ProblemSpec p = testing::straight_run();
+// The exact unicycle roll-out of a constant input from p.s0, as stage vectors.
+std::array<StageVec, kMaxHorizon> exact_rollout(const ProblemSpec& p, const Input& u) {
   std::array<StageVec, kMaxHorizon> x;
   State s = p.s0;
   for (int k = 0; k < p.horizon; ++k) {
-    const Input u(1.0, 0.1);
     s = unicycle_step(s, u, p.dt);
     x[k] << u, s;
   }
+  return x;
+}
+
+TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
+  ProblemSpec p = testing::straight_run();
+  const std::array<StageVec, kMaxHorizon> x = exact_rollout(p, Input(1.0, 0.1));
   const Feasibility f = feasibility(p, 0, x.data());
   EXPECT_LT(f.kin, 1e-12);
   EXPECT_EQ(f.circle, 0.0);
@@ -128,13 +133,7 @@ TEST(Lagrangian, FeasibilityOfAnExactRollOut) {
 
 TEST(Lagrangian, FeasibilityOfASpeedDependentCircle) {
   ProblemSpec p = testing::straight_run();
-  std::array<StageVec, kMaxHorizon> x;
-  State s = p.s0;
-  for (int k = 0; k < p.horizon; ++k) {
-    const Input u(1.0, 0.0);
-    s = unicycle_step(s, u, p.dt);
-    x[k] << u, s;
-  }
+  std::array<StageVec, kMaxHorizon> x = exact_rollout(p, Input(1.0, 0.0));
   // 0.7 m beside s(4) (stage 3), radius 0.5 + 0.3·v + 0.1·v² = 0.9 at v = 1 m/s: 0.2 m inside.
   ASSERT_TRUE(p.branches[0].add_speed_risk({x[3](kIpx), x[3](kIpy) + 0.7}, 0.5, 0.3, 0.1).ok());
   EXPECT_NEAR(feasibility(p, 0, x.data()).circle, 0.2, 1e-12);
