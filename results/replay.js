@@ -133,6 +133,26 @@
     });
     return out;
   }
+  // One path of an obstacle's pieces (in its bounding box's frame) placed at the recorded box
+  // o = [cx, cy, w, h, yaw, visible].
+  function shapePath(ctx, v, pieces, o) {
+    var c = Math.cos(o[4]), s = Math.sin(o[4]);
+    function wx(x, y) { return o[0] + c * x - s * y; }
+    function wy(x, y) { return o[1] + s * x + c * y; }
+    ctx.beginPath();
+    pieces.forEach(function (pc) {
+      if (pc.r !== undefined) {
+        var X = v.x(wx(pc.c[0], pc.c[1])), Y = v.y(wy(pc.c[0], pc.c[1]));
+        ctx.moveTo(X + pc.r * v.s, Y); ctx.arc(X, Y, pc.r * v.s, 0, 2 * Math.PI); ctx.closePath();
+        return;
+      }
+      for (var k = 0; k < pc.p.length; k += 2) {
+        var PX = v.x(wx(pc.p[k], pc.p[k + 1])), PY = v.y(wy(pc.p[k], pc.p[k + 1]));
+        if (k === 0) ctx.moveTo(PX, PY); else ctx.lineTo(PX, PY);
+      }
+      ctx.closePath();
+    });
+  }
   Replay.prototype.draw = function () {
     var d = this.d, P = this.P, step = d.steps[this.index];
     var c = this.canvas, ctx = c.getContext('2d'), W = c.width, H = c.height;
@@ -171,13 +191,21 @@
       ctx.fillStyle = rgba(col, 34 / 255); ctx.fill();
       ctx.strokeStyle = rgba(col, 170 / 255); ctx.lineWidth = Math.max(1, 0.6 * lw); ctx.stroke();
     });
-    // Obstacles: hidden first, then visible on top.
+    // Obstacles: hidden first, then visible on top; each as its shape, placed by its recorded box.
+    var shapes = d.scene.shapes || [];
     [0, 1].forEach(function (pass) {
-      step.o.forEach(function (o) {
+      step.o.forEach(function (o, i) {
         if (o[5] !== pass) return;
-        poly(ctx, v, boxPts(o[0], o[1], o[2], o[3], o[4]), true);
-        ctx.fillStyle = rgba(pass ? P.visible_obstacle : P.hidden_obstacle); ctx.fill();
-        ctx.strokeStyle = pass ? 'rgb(45,45,45)' : 'rgb(160,160,160)'; ctx.lineWidth = Math.max(1, 0.6 * lw); ctx.stroke();
+        ctx.fillStyle = rgba(pass ? P.visible_obstacle : P.hidden_obstacle);
+        ctx.strokeStyle = pass ? 'rgb(45,45,45)' : 'rgb(160,160,160)'; ctx.lineWidth = Math.max(1, 0.6 * lw);
+        var sh = shapes[i];
+        if (!sh) {
+          poly(ctx, v, boxPts(o[0], o[1], o[2], o[3], o[4]), true); ctx.fill(); ctx.stroke();
+          return;
+        }
+        shapePath(ctx, v, sh.pieces, o);
+        // A wall's segments overlap at the joints: outline first, fill over it (one band).
+        if (sh.kind === 'wall') { ctx.stroke(); ctx.fill(); } else { ctx.fill(); ctx.stroke(); }
       });
     });
     // Goal.
