@@ -63,4 +63,26 @@ bool segment_hits_circle(Vec2 a, Vec2 b, const Circle& c) {
   return point_segment_distance(c.c, a, b) <= c.r;
 }
 
+bool line_box_interval(Vec2 o, Vec2 d, const OrientedBox& box, double& t0, double& t1) {
+  const Vec2 q = rotate(o - box.c, -box.yaw), u = rotate(d, -box.yaw), h = box.half();
+  t0 = -std::numeric_limits<double>::infinity();
+  t1 = std::numeric_limits<double>::infinity();
+  const double qs[2] = {q.x, q.y}, us[2] = {u.x, u.y}, hs[2] = {h.x, h.y};
+  for (int a = 0; a < 2; ++a) {
+    if (std::abs(us[a]) < 1e-15) {
+      if (std::abs(qs[a]) > hs[a]) {  // parallel to this slab and outside it
+        t0 = 1.0;
+        t1 = 0.0;
+        return false;
+      }
+      continue;
+    }
+    double lo = (-hs[a] - qs[a]) / us[a], hi = (hs[a] - qs[a]) / us[a];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+  }
+  return t0 <= t1;
+}
+
 }  // namespace occnav

@@ -12,10 +12,6 @@ namespace occnav {
 
 namespace {
 
-// Occluded regions examined for hiding room, nearest first (the nearest `occluded_regions` of them
-// with room are used).
-constexpr int kRoomCandidates = 32;
-
 std::string branch_label(double vobs) {
   if (vobs <= 0.0) return "no risk regions";
   return "v_obs,max=" + to_text(ParamValue(vobs)) + " m/s";
@@ -258,13 +254,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
-  // With the hiding room, the nearest regions that have room (keep_regions_with_room).
-  if (risk_params_.hiding_room) {
-    select_occluded_regions(obs, kRoomCandidates, regions_);
-    keep_regions_with_room(obs, risk_params_, regions_);
-  } else {
-    select_occluded_regions(obs, risk_params_.regions, regions_);
-  }
+  select_risk_regions(obs, risk_params_, regions_);
 
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
@@ -363,8 +353,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
     // executed, and the next solve starts from it.
     // After 10 failed solves in a row (1 s at 10 Hz) any feasible roll-out that moves will do.
     constexpr int kEscapeAfter = 10;
-    if (recovery_rollout_ && (branch::best_feasible_rollout(problem_, rollout_) ||
-                              (failures_ >= kEscapeAfter && branch::best_feasible_rollout(problem_, rollout_, true)))) {
+    if (recovery_rollout_ && rollout_search_.best(problem_, failures_ >= kEscapeAfter, rollout_)) {
       // Still a fallback step (the optimiser failed): counted and traced as one.
       out.v_cmd = rollout_.inputs[0](0);
       out.omega_cmd = rollout_.inputs[0](1);

@@ -56,49 +56,63 @@ double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::In
   return margin_of(p, pos, u);
 }
 
-bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool escape) {
+bool RolloutSearch::best(const solver::ProblemSpec& p, bool allow_escape, Rollout& out) {
   const int n = p.horizon;
   if (n <= 1 || p.n_branches <= 0) return false;
   const Eigen::Vector2d g = p.branches[0].guidance;
-  const double here = (p.s0.head<2>() - g).norm();
   const double kmax = p.limits.kappa_max;
   // |Δv| per step: the problem's bound, or (none given) a stop from v_max within 4 steps.
   const double a_dt = p.limits.a_max > 0.0 ? p.limits.a_max * p.dt : 0.25 * p.limits.v_max;
   const double v0 = std::clamp(p.u_prev(0), p.limits.v_min, p.limits.v_max);
   const double v_ref = std::min(p.v_ref, p.limits.v_max);
-  // Progress: must end closer to g than the robot is; the least end distance wins. Escape: the
-  // largest margin of a moving candidate wins.
-  double best = escape ? 0.0 : here - 1e-3;
-  bool found = false;
-  std::vector<double> v;
-  std::vector<solver::Input> u(static_cast<std::size_t>(n));
-  std::vector<Eigen::Vector2d> pos;
+  // Progress: the least end distance, below the robot's own; escape: the largest margin > 0.
+  double best_end = (p.s0.head<2>() - g).norm() - 1e-3, best_margin = 0.0;
+  bool progress = false, escape = false;
+  double escape_end = 0.0;
+  trial_.resize(static_cast<std::size_t>(n));
   for (const double frac : {0.5, 0.25}) {
     const double v_c = std::max(p.limits.v_min, frac * v_ref);
     for (const int move : {n / 2, n / 4}) {
       if (move < 1) continue;
-      speed_profile(v0, v_c, a_dt, move, n, v);
+      speed_profile(v0, v_c, a_dt, move, n, speeds_);
       for (int ia = -4; ia <= 4; ++ia)
         for (int ib = -4; ib <= 4; ++ib) {
           const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
           for (int k = 0; k < n; ++k) {
-            const double vk = v[static_cast<std::size_t>(k)];
-            u[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
+            const double vk = speeds_[static_cast<std::size_t>(k)];
+            trial_[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
           }
-          positions(p, u, pos);
-          const double end = (pos.back() - g).norm();
-          if (!escape && end >= best) continue;  // not better than the best so far
-          const double margin = margin_of(p, pos, u);
+          positions(p, trial_, positions_);
+          const double end = (positions_.back() - g).norm();
+          const bool may_progress = end < best_end;
+          const bool may_escape = allow_escape && !progress;
+          if (!may_progress && !may_escape) continue;
+          const double margin = margin_of(p, positions_, trial_);
           if (margin < 0.0) continue;  // violates eq. (Gobs) or (Grisk)
-          if (escape && margin <= best) continue;
-          best = escape ? margin : end;
-          found = true;
-          out.inputs = u;
-          out.end_distance = end;
+          if (may_progress) {
+            best_end = end;
+            progress = true;
+            out.inputs = trial_;
+            out.end_distance = end;
+          } else if (margin > best_margin) {
+            best_margin = margin;
+            escape = true;
+            escape_ = trial_;
+            escape_end = end;
+          }
         }
     }
   }
-  return found;
+  if (progress) return true;
+  if (!escape) return false;
+  out.inputs = escape_;
+  out.end_distance = escape_end;
+  return true;
+}
+
+bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool allow_escape) {
+  RolloutSearch search;
+  return search.best(p, allow_escape, out);
 }
 
 }  // namespace occnav::branch

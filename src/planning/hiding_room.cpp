@@ -10,31 +10,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Parameter interval [t0, t1] of the ray o + t·d (|d| = 1) inside the box; t0 > t1 when it misses.
-void ray_box(const OrientedBox& b, Vec2 o, Vec2 d, double& t0, double& t1) {
-  const Vec2 q = rotate(o - b.c, -b.yaw);
-  const Vec2 u = rotate(d, -b.yaw);
-  const Vec2 h = b.half();
-  t0 = -kInf;
-  t1 = kInf;
-  const double qs[2] = {q.x, q.y}, us[2] = {u.x, u.y}, hs[2] = {h.x, h.y};
-  for (int a = 0; a < 2; ++a) {
-    if (std::abs(us[a]) < 1e-15) {
-      if (std::abs(qs[a]) > hs[a]) {
-        t0 = 1.0;
-        t1 = 0.0;
-        return;
-      }
-      continue;
-    }
-    double lo = (-hs[a] - qs[a]) / us[a], hi = (hs[a] - qs[a]) / us[a];
-    if (lo > hi) std::swap(lo, hi);
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
-  }
-}
-
-// The same for a circle.
+// Parameter interval [t0, t1] of the ray o + t·d (|d| = 1) inside a circle; t0 > t1 when it misses.
 void ray_circle(Vec2 c, double r, Vec2 o, Vec2 d, double& t0, double& t1) {
   const Vec2 w = o - c;
   const double b = dot(w, d), cc = dot(w, w) - r * r, disc = b * b - cc;
@@ -80,12 +56,12 @@ double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<V
   double t0 = 0.0, t1 = 0.0;
   for (const VisibleObstacle& ob : obstacles) {
     if (ob.parts.empty()) {
-      ray_box(ob.box, o, d, t0, t1);
+      line_box_interval(o, d, ob.box, t0, t1);
       stop = first_entry(t0, t1, from, stop);
       continue;
     }
     for (const ObstaclePart& part : ob.parts) {
-      if (part.kind == ObstaclePart::Kind::kBox) ray_box(part.box, o, d, t0, t1);
+      if (part.kind == ObstaclePart::Kind::kBox) line_box_interval(o, d, part.box, t0, t1);
       else if (part.kind == ObstaclePart::Kind::kCircle) ray_circle(part.box.c, part.bound_r, o, d, t0, t1);
       else continue;
       stop = first_entry(t0, t1, from, stop);

@@ -49,15 +49,13 @@ void ObstacleMemory::update(const Observation& obs) {
 const Observation& ObstacleMemory::augment(const Observation& obs, Observation& out) const {
   out = obs;
   if (!params_.enabled) return out;
-  for (const Entry& e : entries_) {
-    const bool visible = std::any_of(obs.obstacles.begin(), obs.obstacles.end(),
-                                     [&](const VisibleObstacle& o) { return o.id == e.last.id; });
-    if (!visible) out.obstacles.push_back(e.last);
-  }
+  const auto in_view = [&](const Entry& e) {
+    return std::any_of(obs.obstacles.begin(), obs.obstacles.end(), [&](const VisibleObstacle& o) { return o.id == e.last.id; });
+  };
+  for (const Entry& e : entries_)
+    if (!in_view(e)) out.obstacles.push_back(e.last);
   for (const Entry& e : tracks_) {
-    const bool visible = std::any_of(obs.obstacles.begin(), obs.obstacles.end(),
-                                     [&](const VisibleObstacle& o) { return o.id == e.last.id; });
-    if (visible) continue;
+    if (in_view(e)) continue;
     // Constant velocity from where it was last seen.
     VisibleObstacle o = e.last;
     const Vec2 shift = o.velocity * (obs.t - e.t_seen);

@@ -127,9 +127,18 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
   }
 }
 
+void select_risk_regions(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& out) {
+  if (!params.hiding_room) {
+    select_occluded_regions(obs, params.regions, out);
+    return;
+  }
+  select_occluded_regions(obs, kRoomCandidates, out);
+  keep_regions_with_room(obs, params, out);
+}
+
 std::vector<RiskCircle> compute_risk_regions(const Observation& obs, double v_obs_max, const RiskRegionParams& params) {
   std::vector<OccludedRegion> regions;
-  select_occluded_regions(obs, params.regions, regions);
+  select_risk_regions(obs, params, regions);
   std::vector<RiskCircle> out;
   compute_risk_regions(obs, regions, v_obs_max, params, out);
   return out;

@@ -161,23 +161,10 @@ Scenario generate_corridor(const CorridorParams& params, std::uint64_t seed) {
 }
 
 double segment_box_entry(Vec2 a, Vec2 b, const OrientedBox& box) {
-  // Slab test in the box frame.
-  const Vec2 pa = rotate(a - box.c, -box.yaw), pb = rotate(b - box.c, -box.yaw);
-  const Vec2 d = pb - pa, h = box.half();
-  double t0 = 0.0, t1 = 1.0;
-  const double p[2] = {pa.x, pa.y}, dd[2] = {d.x, d.y}, hh[2] = {h.x, h.y};
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(dd[k]) < 1e-15) {
-      if (std::abs(p[k]) > hh[k]) return -1.0;
-      continue;
-    }
-    double ta = (-hh[k] - p[k]) / dd[k], tb = (hh[k] - p[k]) / dd[k];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return -1.0;
-  }
-  return t0;
+  double t0 = 0.0, t1 = 0.0;
+  if (!line_box_interval(a, b - a, box, t0, t1)) return -1.0;
+  t0 = std::max(t0, 0.0);
+  return t0 <= std::min(t1, 1.0) ? t0 : -1.0;
 }
 
 bool occluded_from(const Scenario& s, const Pose& pose, int i) {

@@ -105,5 +105,8 @@ double box_distance(const OrientedBox& a, const OrientedBox& b);
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
 // True when segment [a, b] intersects the circle.
 bool segment_hits_circle(Vec2 a, Vec2 b, const Circle& c);
+// The parameter interval [t0, t1] of the line o + t·d inside the box (slab test in the box
+// frame); false, with t0 > t1, when the line misses it. d need not be a unit vector.
+bool line_box_interval(Vec2 o, Vec2 d, const OrientedBox& box, double& t0, double& t1);
 
 }  // namespace occnav

@@ -87,7 +87,8 @@ class CmpcPlanner final : public Planner {
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;
   bool recovery_rollout_ = true;  // recovery_rollout: a feasible roll-out instead of braking
-  branch::Rollout rollout_;       // its scratch
+  branch::RolloutSearch rollout_search_;  // its candidate search and buffers
+  branch::Rollout rollout_;               // the roll-out chosen
   int relax_after_ = 5, relax_levels_ = 3;
   // Recovery state: consecutive failed / good solves, relaxation level (0: the configured risk).
   int failures_ = 0, successes_ = 0, held_ = 0, relax_level_ = 0;

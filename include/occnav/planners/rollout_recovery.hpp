@@ -16,8 +16,8 @@
 // step: exactly the constraints eq. (Gobs) and eq. (Grisk) of the problem) and the inputs respect
 // the limits. The feasible candidate with the least ‖p(N) − g‖ (g the first branch's guidance
 // target) is chosen, if it ends closer to g than the robot is now; ties keep the earlier candidate
-// (deterministic). Its inputs become the solver's seed for the next step. After `escape_after`
-// failed solves in a row (the caller's rule) progress is no longer required (escape, below).
+// (deterministic). Its inputs become the solver's seed for the next step. When the caller allows
+// it (after repeated failures), a candidate that makes no progress may be chosen (escape, below).
 #pragma once
 
 #include <vector>
@@ -35,9 +35,22 @@ struct Rollout {
 // min over branches, circles and steps of ‖p(k) − c(k)‖ − r(k), m (+inf without circles).
 double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::Input>& u);
 
-// The best feasible candidate (above), or false when none is feasible and makes progress. With
-// `escape`, progress is not required: the feasible candidate whose smallest margin is largest
-// (and > 0) wins, to leave a place where the optimiser keeps failing.
-bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool escape = false);
+// The candidate search, with its buffers kept from call to call (a planner holds one: no
+// allocation in plan() once the horizon has been seen).
+class RolloutSearch {
+ public:
+  // One pass over the candidates (above). The best feasible candidate that makes progress goes
+  // into `out`; when none does and `allow_escape`, the feasible candidate whose smallest margin
+  // is largest (and > 0), to leave a place where the optimiser keeps failing. False when neither.
+  bool best(const solver::ProblemSpec& p, bool allow_escape, Rollout& out);
+
+ private:
+  std::vector<double> speeds_;
+  std::vector<solver::Input> trial_, escape_;
+  std::vector<Eigen::Vector2d> positions_;
+};
+
+// Convenience form (allocates): a RolloutSearch of its own.
+bool best_feasible_rollout(const solver::ProblemSpec& p, Rollout& out, bool allow_escape = false);
 
 }  // namespace occnav::branch

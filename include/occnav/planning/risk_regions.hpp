@@ -132,8 +132,13 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
 // obs.sensor.range (the search along a line ends at the sensor range).
 void keep_regions_with_room(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& regions);
 
-// Convenience: selects the regions (select_occluded_regions(obs, params.regions)) and computes
-// the circles, allocating.
+// The occluded regions the risk circles come from, shared by every branch: the nearest
+// params.regions (select_occluded_regions); with the hiding room, the nearest params.regions of
+// up to kRoomCandidates candidates that have room (keep_regions_with_room). `out` is cleared first.
+inline constexpr int kRoomCandidates = 32;
+void select_risk_regions(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& out);
+
+// Convenience: selects the regions (select_risk_regions) and computes the circles, allocating.
 std::vector<RiskCircle> compute_risk_regions(const Observation& obs, double v_obs_max,
                                              const RiskRegionParams& params = {});
 

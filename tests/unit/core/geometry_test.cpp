@@ -101,5 +101,24 @@ TEST(Params, TextParsingAndRangeChecks) {
   EXPECT_EQ(to_text(ParamValue(std::vector<double>{1, 2.5})), "[1, 2.5]");
 }
 
+TEST(Geometry, LineBoxIntervalMatchesHandGeometry) {
+  // A 2 m × 1 m box at (3, 0) turned by 90°: it spans x ∈ [2.5, 3.5], y ∈ [−1, 1].
+  const OrientedBox b{{3.0, 0.0}, {2.0, 1.0}, 0.5 * kPi};
+  double t0 = 0.0, t1 = 0.0;
+  // Along +x from the origin at half speed (d = (0.5, 0)): x = 0.5·t, inside for t ∈ [5, 7].
+  ASSERT_TRUE(line_box_interval({0.0, 0.0}, {0.5, 0.0}, b, t0, t1));
+  EXPECT_NEAR(t0, 5.0, 1e-12);
+  EXPECT_NEAR(t1, 7.0, 1e-12);
+  // The diagonal y = x − 2.5: enters at (2.5, 0), leaves at (3.5, 1).
+  const Vec2 d{1.0 / std::sqrt(2.0), 1.0 / std::sqrt(2.0)};
+  ASSERT_TRUE(line_box_interval({2.5, 0.0}, d, b, t0, t1));
+  EXPECT_NEAR(t0, 0.0, 1e-12);  // x < 2.5 for t < 0: outside
+  EXPECT_NEAR(t1, std::sqrt(2.0), 1e-12);
+  // Parallel to a slab and outside it; and a line that passes beside the box.
+  EXPECT_FALSE(line_box_interval({0.0, 1.5}, {1.0, 0.0}, b, t0, t1));
+  EXPECT_GT(t0, t1);
+  EXPECT_FALSE(line_box_interval({0.0, 3.0}, d, b, t0, t1));
+}
+
 }  // namespace
 }  // namespace occnav

@@ -88,23 +88,23 @@ TEST(Lagrangian, GradientMatchesFiniteDifferencesWithSpeedDependentRisk) {
 
 TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
   for (bool speed_risk : {false, true}) {
-  Fixture f(2, true);
-  if (speed_risk) make_speed_dependent(f.p, 2);
-  const int n = f.p.horizon;
-  std::array<StageVec, kMaxHorizon> grad;
-  std::array<StageMat, kMaxHorizon> d, e;
-  linearize(f.p, 2, f.x.data(), f.duals, f.cons, PenaltyRule::kPositive, grad.data(), d.data(), e.data());
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(5 * n, 5 * n);
-  for (int k = 0; k < n; ++k) {
-    H.block<5, 5>(5 * k, 5 * k) = d[k];
-    if (k > 0) {
-      H.block<5, 5>(5 * k, 5 * (k - 1)) = e[k];
-      H.block<5, 5>(5 * (k - 1), 5 * k) = e[k].transpose();
+    Fixture f(2, true);
+    if (speed_risk) make_speed_dependent(f.p, 2);
+    const int n = f.p.horizon;
+    std::array<StageVec, kMaxHorizon> grad;
+    std::array<StageMat, kMaxHorizon> d, e;
+    linearize(f.p, 2, f.x.data(), f.duals, f.cons, PenaltyRule::kPositive, grad.data(), d.data(), e.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+    for (int k = 0; k < n; ++k) {
+      H.block<5, 5>(5 * k, 5 * k) = d[k];
+      if (k > 0) {
+        H.block<5, 5>(5 * k, 5 * (k - 1)) = e[k];
+        H.block<5, 5>(5 * (k - 1), 5 * k) = e[k].transpose();
+      }
     }
-  }
-  for (int k = 0; k < n; ++k) EXPECT_LT((d[k] - d[k].transpose()).norm(), 1e-12);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
-  EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
+    for (int k = 0; k < n; ++k) EXPECT_LT((d[k] - d[k].transpose()).norm(), 1e-12);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(H);
+    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9);
   }
 }
 
