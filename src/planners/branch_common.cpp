@@ -38,7 +38,10 @@ ParamDecl warm_start_shift_param() {
 std::vector<ParamDecl> scope_params(const std::string& guidance_note) {
   using K = ParamKind;
   return {
-      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's bounding radius"},
+      {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's own"},
+      {"footprint", K::kChoice, std::string("capsule"), "", 0, 0, {"capsule", "circle"},
+       "the robot in the keep-out constraints: capsule (axis segment of its length swept by half its width) or "
+       "circle (its bounding circle, paper)"},
       {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
       {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step" + guidance_note},
   };
@@ -55,6 +58,7 @@ SharedOptions read_shared_options(const ParamSet& p) {
   o.safety_margin = p.number("safety_margin");
   o.obstacle_range = p.number("obstacle_range");
   o.guidance_samples = p.integer("guidance_samples");
+  footprint_from_string(p.choice("footprint"), o.footprint);  // one of the declared choices
   return o;
 }
 
@@ -66,6 +70,7 @@ GuidanceParams SharedOptions::guidance() const {
   GuidanceParams gp;
   gp.samples = guidance_samples;
   gp.margin = safety_margin;
+  gp.footprint = footprint;
   gp.horizon_time = horizon * dt;
   return gp;
 }
@@ -130,8 +135,15 @@ void obstacles_in_range(const Observation& obs, double range, std::vector<int>& 
   });
 }
 
-solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate,
-                                         int room, double range, solver::BranchSpec& b) {
+void fit_to_body(const BodyShape& body, double margin, solver::MovingCircle& c) {
+  const double inflate = body.radius + margin;
+  c.r += inflate;
+  if (c.growth > 0.0) c.r_start += inflate;
+  c.body_half_length = body.half_length;
+}
+
+solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, const BodyShape& body,
+                                         double margin, int room, double range, solver::BranchSpec& b) {
   // Every obstacle's cover circles within range, nearest surface first (ties keep `order`).
   struct Piece {
     Circle c;
@@ -156,7 +168,8 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
     solver::MovingCircle c;
     c.c0 = Eigen::Vector2d(pieces[i].c.c.x, pieces[i].c.c.y);
     c.vel = Eigen::Vector2d(pieces[i].vel.x, pieces[i].vel.y);
-    c.r = pieces[i].c.r + inflate;
+    c.r = pieces[i].c.r;
+    fit_to_body(body, margin, c);
     if (const solver::InputCheck added = b.add_obstacle(c); !added.ok()) return added;
   }
   return {};

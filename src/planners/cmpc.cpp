@@ -236,7 +236,7 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
 
 solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
-  const double inflate = robot.bounding_radius() + shared_.safety_margin;
+  const BodyShape body = shared_.body(robot);  // the robot in every keep-out circle
   branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
   // (The nominal reference speed, not the goal approach's lower one: approach_speed in branch_common.)
@@ -248,6 +248,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
   risk_params_.braking_delay = obs.control_period;
   risk_params_.braking_decel = robot.max_decel;
+  risk_params_.body = body.half_length > 0.0 ? body : BodyShape{};  // (the circle: the bounding radius rule)
   // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.
   const double vobs_scale = relax_vobs_scale();
   if (relax_level_ > 0) problem_.v_ref *= 0.5;
@@ -271,14 +272,22 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
     if (vobs > 0.0 && !regions_.empty()) compute_risk_regions(obs, regions_, vobs, risk_params_, branch_risk_[z]);
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
-    solver::InputCheck added =
-        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b);
+    solver::InputCheck added = branch::add_visible_obstacles(obs, obstacle_order_, body, shared_.safety_margin,
+                                                             solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b);
     for (std::size_t i = 0; added.ok() && i < branch_risk_[z].size(); ++i) {
       const RiskCircle& rc = branch_risk_[z][i];
-      const Eigen::Vector2d c(rc.circle.c.x, rc.circle.c.y);
-      added = rc.speed_gain > 0.0 || rc.speed_gain2 > 0.0
-                  ? b.add_speed_risk(c, rc.circle.r + inflate, rc.speed_gain, rc.speed_gain2)
-                  : b.add_risk(c, rc.circle.r + inflate, rc.r_start + inflate, rc.growth);
+      solver::MovingCircle c;
+      c.c0 = Eigen::Vector2d(rc.circle.c.x, rc.circle.c.y);
+      c.r = rc.circle.r;
+      if (rc.speed_gain > 0.0 || rc.speed_gain2 > 0.0) {
+        c.speed_gain = rc.speed_gain;
+        c.speed_gain2 = rc.speed_gain2;
+      } else if (rc.growth > 0.0) {
+        c.r_start = rc.r_start;
+        c.growth = rc.growth;
+      }
+      branch::fit_to_body(body, shared_.safety_margin, c);
+      added = b.add_risk(c);
     }
     if (!added.ok()) return added;
   }

@@ -301,7 +301,7 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
 }
 
 solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
-  const double inflate = obs.robot->bounding_radius() + shared_.safety_margin;
+  const BodyShape body = shared_.body(*obs.robot);  // the robot in every keep-out circle
   branch::set_measured_state(obs, shared_.v_ref_param, problem_);
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
   branch::obstacles_in_range(obs, shared_.obstacle_range, obstacle_order_);
@@ -317,8 +317,8 @@ solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, con
     spec = solver::BranchSpec{};
     spec.guidance = Eigen::Vector2d(target.x, target.y);
     spec.consensus_weight = branch_p_[b];  // z = Σ_b P(b)·x_b on the trunk
-    solver::InputCheck added =
-        branch::add_visible_obstacles(obs, obstacle_order_, inflate, solver::kMaxCirclesPerStep - n_hyp, shared_.obstacle_range, spec);
+    solver::InputCheck added = branch::add_visible_obstacles(obs, obstacle_order_, body, shared_.safety_margin,
+                                                             solver::kMaxCirclesPerStep - n_hyp, shared_.obstacle_range, spec);
     if (!added.ok()) return added;
     // Present hypotheses: static keep-out circles at every state, trunk included.
     for (int i = 0; i < n_hyp; ++i) {
@@ -326,7 +326,8 @@ solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, con
       const Circle& c = hypotheses_[active_[i]].circle;
       solver::MovingCircle mc;
       mc.c0 = Eigen::Vector2d(c.c.x, c.c.y);
-      mc.r = c.r + inflate;
+      mc.r = c.r;
+      branch::fit_to_body(body, shared_.safety_margin, mc);
       if (!(added = spec.add_obstacle(mc)).ok()) return added;
     }
   }

@@ -8,28 +8,32 @@
 namespace occnav::branch {
 namespace {
 
-// Roll-out states of eq. (Hkin) from s(0); positions of s(1) … s(N) into `pos`.
-void positions(const solver::ProblemSpec& p, const std::vector<solver::Input>& u, std::vector<Eigen::Vector2d>& pos) {
-  pos.resize(u.size());
+// Roll-out states of eq. (Hkin) from s(0): s(1) … s(N) into `states`.
+void positions(const solver::ProblemSpec& p, const std::vector<solver::Input>& u, std::vector<solver::State>& states) {
+  states.resize(u.size());
   double x = p.s0(0), y = p.s0(1), th = p.s0(2);
   for (std::size_t k = 0; k < u.size(); ++k) {
     x += p.dt * u[k](0) * std::cos(th);
     y += p.dt * u[k](0) * std::sin(th);
     th += p.dt * u[k](1);
-    pos[k] = Eigen::Vector2d(x, y);
+    states[k] = solver::State(x, y, th);
   }
 }
 
-double margin_of(const solver::ProblemSpec& p, const std::vector<Eigen::Vector2d>& pos,
+double margin_of(const solver::ProblemSpec& p, const std::vector<solver::State>& states,
                  const std::vector<solver::Input>& u) {
   double m = std::numeric_limits<double>::infinity();
-  for (int z = 0; z < p.n_branches; ++z) {
-    const solver::BranchSpec& b = p.branches[static_cast<std::size_t>(z)];
-    for (int i = 0; i < b.n_circles(); ++i) {
-      const solver::MovingCircle& c = b.circles[static_cast<std::size_t>(i)];
-      for (std::size_t k = 0; k < pos.size(); ++k) {
-        const int j = static_cast<int>(k) + 1;  // state s(j), as in the solver's constraints
-        m = std::min(m, (pos[k] - c.centre_at(j, p.dt)).norm() - c.radius_at(j, p.dt, u[k](0)));
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const int j = static_cast<int>(k) + 1;  // state s(j), as in the solver's constraints
+    const solver::State& s = states[k];
+    const double cth = std::cos(s(2)), sth = std::sin(s(2));
+    for (int z = 0; z < p.n_branches; ++z) {
+      const solver::BranchSpec& b = p.branches[static_cast<std::size_t>(z)];
+      for (int i = 0; i < b.n_circles(); ++i) {
+        const solver::MovingCircle& c = b.circles[static_cast<std::size_t>(i)];
+        const Eigen::Vector2d ck = c.centre_at(j, p.dt);
+        double sigma = 0.0;
+        m = std::min(m, (c.body_point(s.head<2>(), cth, sth, ck, &sigma) - ck).norm() - c.radius_at(j, p.dt, u[k](0)));
       }
     }
   }
@@ -51,7 +55,7 @@ void speed_profile(double v0, double v_c, double a_dt, int move, int n, std::vec
 }  // namespace
 
 double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::Input>& u) {
-  std::vector<Eigen::Vector2d> pos;
+  std::vector<solver::State> pos;
   positions(p, u, pos);
   return margin_of(p, pos, u);
 }
@@ -83,7 +87,7 @@ bool RolloutSearch::best(const solver::ProblemSpec& p, bool allow_escape, Rollou
             trial_[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
           }
           positions(p, trial_, positions_);
-          const double end = (positions_.back() - g).norm();
+          const double end = (positions_.back().head<2>() - g).norm();
           const bool may_progress = end < best_end;
           const bool may_escape = allow_escape && !progress;
           if (!may_progress && !may_escape) continue;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "occnav/core/rng.hpp"
+#include "occnav/planning/footprint.hpp"
 #include "occnav/planning/occlusion.hpp"
 
 namespace occnav {
@@ -223,8 +224,8 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   GuidanceResult res;
   const Vec2 start = obs.pose.p;
 
-  // 1. Visible obstacles' cover circles (box_cover) inflated by the robot's bounding radius + margin.
-  inflate_ = (obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0) + params_.margin;
+  // 1. Visible obstacles' cover circles (box_cover) inflated by the robot's radius + margin.
+  inflate_ = (obs.robot != nullptr ? body_shape(*obs.robot, params_.footprint).radius : 0.0) + params_.margin;
   inflated_.clear();
   contains_start_.clear();
   // Each obstacle as the circles of its cover (obstacle_cover: a square block is its bounding

@@ -101,8 +101,11 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
             rc.reaction_bounded = true;
           }
         }
-        // Containment rule: keep the robot's bounding radius + clearance free at k = 0.
-        const double r_allowed = dist - keep_clear;
+        // Containment rule: keep the robot's bounding radius (or its shape) + clearance free at
+        // k = 0.
+        const double r_allowed = params.body.radius > 0.0
+                                     ? params.body.distance(obs.pose, rc.circle.c) - params.containment_clearance
+                                     : dist - keep_clear;
         if (r > r_allowed) {
           r = r_allowed;
           rc.shrunk = true;

@@ -85,6 +85,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   const double c_acc = w.w_acc / (dt * dt);
   const double rho_kin = du.penalty_scale * p.penalties.rho_kin;
   const int n_in = input_rows(p);
+  const bool has_offsets = br.any_body_segment();  // cos/sin θ needed per stage
   if constexpr (kDerivs) {
     for (int k = 0; k < n; ++k) {
       grad[k].setZero();
@@ -145,13 +146,18 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       }
     }
 
-    // Circles at s(k+1), eqs. (Gobs), (Grisk): g = r(k+1)² − ‖p − c(k+1)‖²
+    // Circles at s(k+1), eqs. (Gobs), (Grisk): g = r(k+1)² − ‖q − c(k+1)‖², q the nearest point
+    // of the robot's axis segment (problem.hpp)
     {
       const Eigen::Vector2d pk = xk.segment<2>(kIpx);
+      const double cth = has_offsets ? std::cos(xk(kItheta)) : 1.0;
+      const double sth = has_offsets ? std::sin(xk(kItheta)) : 0.0;
       for (int j = 0; j < br.n_circles(); ++j) {
         const MovingCircle& ci = br.circles[j];
         const double lam = du.circle[k][j];
-        const Eigen::Vector2d dp = pk - ci.centre_at(k + 1, dt);
+        const Eigen::Vector2d ck = ci.centre_at(k + 1, dt);
+        double sigma = 0.0;
+        const Eigen::Vector2d dp = ci.body_point(pk, cth, sth, ck, &sigma) - ck;
         const bool by_speed = ci.speed_dependent();
         const double rk = by_speed ? ci.radius_at(k + 1, dt, xk(kIv)) : ci.radius_at(k + 1, dt);
         const double g = rk * rk - dp.squaredNorm();
@@ -163,17 +169,20 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
           const Eigen::Vector2d dg = -2.0 * dp;  // ∇_p g
           const double m = lam + (active ? 2.0 * rho * g : 0.0);
           grad[k].segment<2>(kIpx) += m * dg;
-          if (kHess && active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
-          if (by_speed) {
-            // ∂g/∂v = 2·r·∂r/∂v: the speed term couples v_k with the position (Gauss-Newton).
-            const double gv = 2.0 * rk * ci.radius_speed_slope(xk(kIv));
-            grad[k](kIv) += m * gv;
-            if (kHess && active) {
-              d[k](kIv, kIv) += 2.0 * rho * gv * gv;
-              d[k].block<1, 2>(kIv, kIpx) += (2.0 * rho * gv) * dg.transpose();
-              d[k].block<2, 1>(kIpx, kIv) += (2.0 * rho * gv) * dg;
-            }
+          if (!by_speed && sigma == 0.0) {
+            if (kHess && active) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * rho) * (dg * dg.transpose());
+            continue;
           }
+          // The general row: ∂g/∂θ = ∇_q g · σ*·(−sin θ, cos θ) for a point of the axis segment
+          // (envelope theorem, problem.hpp), and ∂g/∂v = 2·r·∂r/∂v for a speed-dependent radius;
+          // Gauss-Newton couples them all.
+          StageVec jg = StageVec::Zero();
+          jg.segment<2>(kIpx) = dg;
+          jg(kItheta) = sigma * (-sth * dg.x() + cth * dg.y());
+          if (by_speed) jg(kIv) = 2.0 * rk * ci.radius_speed_slope(xk(kIv));
+          grad[k](kItheta) += m * jg(kItheta);
+          grad[k](kIv) += m * jg(kIv);
+          if (kHess && active) d[k].noalias() += (2.0 * rho) * (jg * jg.transpose());
         }
       }
     }
@@ -249,6 +258,7 @@ double gradient(const ProblemSpec& p, int branch, const StageVec* x, const Branc
 Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
   Feasibility f;
   const BranchSpec& br = p.branches[branch];
+  const bool has_offsets = br.any_body_segment();
   const int n_in = input_rows(p);
   for (int k = 0; k < p.horizon; ++k) {
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
@@ -256,9 +266,13 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
     const State h = kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
     f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
+    const double cth = has_offsets ? std::cos(x[k](kItheta)) : 1.0;
+    const double sth = has_offsets ? std::sin(x[k](kItheta)) : 0.0;
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
-      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt, x[k](kIv)) - (pk - ci.centre_at(k + 1, p.dt)).norm());
+      const Eigen::Vector2d ck = ci.centre_at(k + 1, p.dt);
+      double sigma = 0.0;
+      f.circle = std::max(f.circle, ci.radius_at(k + 1, p.dt, x[k](kIv)) - (ci.body_point(pk, cth, sth, ck, &sigma) - ck).norm());
     }
     for (int i = 0; i < n_in; ++i) {
       const LinearRow r = input_row(p, i);
@@ -272,6 +286,7 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
 
 void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
   const BranchSpec& br = p.branches[branch];
+  const bool has_offsets = br.any_body_segment();
   Penalties rho = p.penalties;
   rho.rho_kin *= du.penalty_scale;
   rho.rho_obs *= du.penalty_scale;
@@ -285,10 +300,14 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     du.kin[k] += 2.0 * rho.rho_kin * kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
     // eqs. (constrained1), (constrained2), with the max of the standard inequality update
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
+    const double cth = has_offsets ? std::cos(x[k](kItheta)) : 1.0;
+    const double sth = has_offsets ? std::sin(x[k](kItheta)) : 0.0;
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
       const double rk = ci.radius_at(k + 1, p.dt, x[k](kIv));
-      const double g = rk * rk - (pk - ci.centre_at(k + 1, p.dt)).squaredNorm();
+      const Eigen::Vector2d ck = ci.centre_at(k + 1, p.dt);
+      double sigma = 0.0;
+      const double g = rk * rk - (ci.body_point(pk, cth, sth, ck, &sigma) - ck).squaredNorm();
       const double r = j < br.n_obstacles ? rho.rho_obs : rho.rho_risk;
       du.circle[k][j] = std::max(0.0, du.circle[k][j] + 2.0 * r * g);
     }

@@ -89,22 +89,27 @@ InputCheck BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius) {
 }
 
 InputCheck BranchSpec::add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth) {
-  if (n_circles() >= kMaxCirclesPerStep) return full(*this);
-  MovingCircle& c = circles[n_obstacles + n_risk++];
-  c = MovingCircle{};
+  MovingCircle c;
   c.c0 = centre;
   c.r = radius;
   c.r_start = r_start;
   c.growth = growth;
-  return {};
+  return add_risk(c);
 }
 
 InputCheck BranchSpec::add_speed_risk(const Eigen::Vector2d& centre, double radius, double speed_gain,
                                       double speed_gain2) {
-  const InputCheck c = add_risk(centre, radius, 0.0, 0.0);
-  if (!c.ok()) return c;
-  circles[n_obstacles + n_risk - 1].speed_gain = speed_gain;
-  circles[n_obstacles + n_risk - 1].speed_gain2 = speed_gain2;
+  MovingCircle c;
+  c.c0 = centre;
+  c.r = radius;
+  c.speed_gain = speed_gain;
+  c.speed_gain2 = speed_gain2;
+  return add_risk(c);
+}
+
+InputCheck BranchSpec::add_risk(const MovingCircle& c) {
+  if (n_circles() >= kMaxCirclesPerStep) return full(*this);
+  circles[n_obstacles + n_risk++] = c;
   return {};
 }
 
@@ -162,7 +167,9 @@ InputCheck ProblemSpec::validate() const {
                  require(std::isfinite(m.speed_gain) && m.speed_gain >= 0.0, "speed_gain", m.speed_gain,
                          "must be finite and >= 0 s", z, j),
                  require(std::isfinite(m.speed_gain2) && m.speed_gain2 >= 0.0, "speed_gain2", m.speed_gain2,
-                         "must be finite and >= 0 s^2/m", z, j)});
+                         "must be finite and >= 0 s^2/m", z, j),
+                 require(std::isfinite(m.body_half_length) && m.body_half_length >= 0.0, "body_half_length",
+                         m.body_half_length, "must be finite and >= 0 m", z, j)});
       if (!c.ok()) return c;
     }
     c = first({require_finite(b.guidance, "guidance", z),

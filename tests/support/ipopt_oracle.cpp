@@ -58,8 +58,10 @@ CmpcNlp::CmpcNlp(const solver::ProblemSpec& p) : p_(p) {
     jac_cols_.push_back(c);
   });
 
-  // Hessian structure per branch: stage 0 has the 5 diagonal entries; stage k ≥ 1 has those plus
-  // (v_k, v_{k−1}), (ω_k, ω_{k−1}) from C_acc and (v_k, θ_k) from the kinematic rows of stage k
+  // Hessian structure per branch: every stage has its 5 diagonal entries and (θ, px), (θ, py),
+  // (py, px) of its own circle rows (a robot axis segment, MovingCircle::body_half_length); stage
+  // k ≥ 1 has those
+  // plus (v_k, v_{k−1}), (ω_k, ω_{k−1}) from C_acc and (v_k, θ_k) from the kinematic rows of stage k
   // (θ_k is a variable of stage k−1). The θ_k diagonal carries ∂²/∂θ² of those rows.
   for (int z = 0; z < nb; ++z)
     for (int k = 0; k < n; ++k) {
@@ -67,6 +69,12 @@ CmpcNlp::CmpcNlp(const solver::ProblemSpec& p) : p_(p) {
         hess_rows_.push_back(index(z, k, i));
         hess_cols_.push_back(index(z, k, i));
       }
+      hess_rows_.push_back(index(z, k, kItheta));
+      hess_cols_.push_back(index(z, k, kIpx));
+      hess_rows_.push_back(index(z, k, kItheta));
+      hess_cols_.push_back(index(z, k, kIpy));
+      hess_rows_.push_back(index(z, k, kIpy));
+      hess_cols_.push_back(index(z, k, kIpx));
       if (k > 0) {
         hess_rows_.push_back(index(z, k, kIv));
         hess_cols_.push_back(index(z, k - 1, kIv));
@@ -78,9 +86,11 @@ CmpcNlp::CmpcNlp(const solver::ProblemSpec& p) : p_(p) {
     }
 }
 
+// Entries 0–4: the diagonal; 5, 6, 7: (θ, px), (θ, py), (py, px); 8, 9, 10 (stage ≥ 1): (v, v_prev),
+// (ω, ω_prev), (v, θ_prev), in the order pushed above.
 int CmpcNlp::hess_slot(int branch, int stage, int entry) const {
-  const int per_branch = 8 * p_.horizon - 3;
-  return branch * per_branch + (stage == 0 ? entry : 5 + 8 * (stage - 1) + entry);
+  const int per_branch = 11 * p_.horizon - 3;
+  return branch * per_branch + (stage == 0 ? entry : 8 + 11 * (stage - 1) + entry);
 }
 
 void CmpcNlp::bounds(double* xl, double* xu, double* gl, double* gu) const {
@@ -170,7 +180,10 @@ void CmpcNlp::constraints(const double* x, double* g) const {
         const solver::MovingCircle& c = p_.branches[z].circles[row.component];
         const Eigen::Vector2d ck = c.centre_at(k + 1, dt);
         const double rk = c.radius_at(k + 1, dt);
-        const double dx = xk[kIpx] - ck.x(), dy = xk[kIpy] - ck.y();
+        double sigma = 0.0;
+        const Eigen::Vector2d q =
+            c.body_point(Eigen::Vector2d(xk[kIpx], xk[kIpy]), std::cos(xk[kItheta]), std::sin(xk[kItheta]), ck, &sigma);
+        const double dx = q.x() - ck.x(), dy = q.y() - ck.y();
         g[r] = rk * rk - (dx * dx + dy * dy);
         break;
       }
@@ -219,10 +232,15 @@ void CmpcNlp::walk_jacobian(const double* x, Emit&& emit) const {
         }
         break;
       }
-      case RowKind::kCircle: {
-        const Eigen::Vector2d ck = p_.branches[z].circles[row.component].centre_at(k + 1, dt);
-        emit(r, index(z, k, kIpx), -2.0 * (xk[kIpx] - ck.x()));
-        emit(r, index(z, k, kIpy), -2.0 * (xk[kIpy] - ck.y()));
+      case RowKind::kCircle: {  // ∇g = −2·(q − c) on p, −2·(q − c)·σ*·(−sin θ, cos θ) on θ (problem.hpp)
+        const solver::MovingCircle& ci = p_.branches[z].circles[row.component];
+        const double c = std::cos(xk[kItheta]), s = std::sin(xk[kItheta]);
+        const Eigen::Vector2d ck = ci.centre_at(k + 1, dt);
+        double sigma = 0.0;
+        const Eigen::Vector2d dq = ci.body_point(Eigen::Vector2d(xk[kIpx], xk[kIpy]), c, s, ck, &sigma) - ck;
+        emit(r, index(z, k, kIpx), -2.0 * dq.x());
+        emit(r, index(z, k, kIpy), -2.0 * dq.y());
+        emit(r, index(z, k, kItheta), -2.0 * sigma * (-s * dq.x() + c * dq.y()));
         break;
       }
       case RowKind::kCurvature:
@@ -260,8 +278,8 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
       values[hess_slot(z, k, kIv)] += wz * (2.0 * p_.weights.w_vel + acc_diag);
       values[hess_slot(z, k, kIw)] += wz * acc_diag;
       if (k > 0) {
-        values[hess_slot(z, k, 5)] -= wz * 2.0 * c_acc;
-        values[hess_slot(z, k, 6)] -= wz * 2.0 * c_acc;
+        values[hess_slot(z, k, 8)] -= wz * 2.0 * c_acc;
+        values[hess_slot(z, k, 9)] -= wz * 2.0 * c_acc;
       }
     }
     values[hess_slot(z, n - 1, kIpx)] += wz * 2.0 * p_.weights.w_guide;
@@ -278,15 +296,42 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
       const double th = x[index(z, k - 1, kItheta)], v = x[index(z, k, kIv)];
       const double c = std::cos(th), s = std::sin(th);
       if (row.component == 0) {  // −v·Δt·cos θ
-        values[hess_slot(z, k, 7)] += lam * dt * s;
+        values[hess_slot(z, k, 10)] += lam * dt * s;
         values[hess_slot(z, k - 1, kItheta)] += lam * v * dt * c;
       } else {                   // −v·Δt·sin θ
-        values[hess_slot(z, k, 7)] -= lam * dt * c;
+        values[hess_slot(z, k, 10)] -= lam * dt * c;
         values[hess_slot(z, k - 1, kItheta)] += lam * v * dt * s;
       }
-    } else if (row.kind == RowKind::kCircle) {  // −‖p − c‖²
-      values[hess_slot(z, k, kIpx)] -= 2.0 * lam;
-      values[hess_slot(z, k, kIpy)] -= 2.0 * lam;
+    } else if (row.kind == RowKind::kCircle) {  // −‖q − c‖², q the nearest point of the axis segment
+      const solver::MovingCircle& ci = p_.branches[z].circles[row.component];
+      const Eigen::Vector2d p(x[index(z, k, kIpx)], x[index(z, k, kIpy)]);
+      const double th = x[index(z, k, kItheta)], c = std::cos(th), s = std::sin(th);
+      const Eigen::Vector2d ck = ci.centre_at(k + 1, dt);
+      double sigma = 0.0;
+      const Eigen::Vector2d dq = ci.body_point(p, c, s, ck, &sigma) - ck;
+      const Eigen::Vector2d h(c, s), hp(-s, c);
+      if (ci.body_half_length > 0.0 && std::abs(sigma) < ci.body_half_length) {
+        // Interior: ‖q − c‖² = ‖w‖² − (w·h)², w = c − p (the distance to the axis line).
+        const Eigen::Vector2d w = ck - p;
+        const double wh = w.dot(h), whp = w.dot(hp);
+        values[hess_slot(z, k, kIpx)] += lam * (-2.0 + 2.0 * c * c);
+        values[hess_slot(z, k, kIpy)] += lam * (-2.0 + 2.0 * s * s);
+        values[hess_slot(z, k, 7)] += lam * 2.0 * c * s;
+        const Eigen::Vector2d ptheta = -2.0 * (whp * h + wh * hp);
+        values[hess_slot(z, k, 5)] += lam * ptheta.x();
+        values[hess_slot(z, k, 6)] += lam * ptheta.y();
+        values[hess_slot(z, k, kItheta)] += lam * 2.0 * (whp * whp - wh * wh);
+      } else {
+        // The state point or a segment end σ* = ±a: the point p + σ*·h.
+        values[hess_slot(z, k, kIpx)] -= 2.0 * lam;
+        values[hess_slot(z, k, kIpy)] -= 2.0 * lam;
+        if (sigma != 0.0) {
+          // ∂²g/∂px∂θ = 2σ·sin θ, ∂²g/∂py∂θ = −2σ·cos θ, ∂²g/∂θ² = −2σ² + 2σ·((q − c)·h)
+          values[hess_slot(z, k, 5)] += lam * 2.0 * sigma * s;
+          values[hess_slot(z, k, 6)] -= lam * 2.0 * sigma * c;
+          values[hess_slot(z, k, kItheta)] += lam * (-2.0 * sigma * sigma + 2.0 * sigma * dq.dot(h));
+        }
+      }
     }
   }
 }

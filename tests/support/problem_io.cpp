@@ -3,6 +3,7 @@
 #include <fstream>
 #include <istream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace occnav::solver {
@@ -29,6 +30,7 @@ void write_problems(std::ostream& f, const std::vector<RecordedProblem>& probs) 
         f << kind << c.c0.transpose() << ' ' << c.vel.transpose() << ' ' << c.r;
         if (c.speed_dependent()) f << ' ' << c.speed_gain << ' ' << c.speed_gain2;
         else if (c.growth > 0.0) f << ' ' << c.r_start << ' ' << c.growth;
+        if (c.body_half_length != 0.0) f << " segment " << c.body_half_length;
         f << '\n';
       }
     }
@@ -66,13 +68,19 @@ std::vector<RecordedProblem> read_problems(std::istream& f, const std::string& n
         if (!(f >> word) || (word != "circle" && word != "gcircle" && word != "scircle"))
           throw std::runtime_error(name + ": expected 'circle', 'gcircle' or 'scircle', got '" + word + "'");
         MovingCircle c;
-        f >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
-        if (word == "gcircle") f >> c.r_start >> c.growth;
-        if (word == "scircle") f >> c.speed_gain >> c.speed_gain2;
-        demand_ok(j < n_obs                ? b.add_obstacle(c)
-                  : word == "scircle"      ? b.add_speed_risk(c.c0, c.r, c.speed_gain, c.speed_gain2)
-                                           : b.add_risk(c.c0, c.r, c.r_start, c.growth),
-                  name + ": problem " + std::to_string(out.size()));
+        std::string line;
+        std::getline(f, line);
+        std::istringstream fields(line);
+        fields >> c.c0(0) >> c.c0(1) >> c.vel(0) >> c.vel(1) >> c.r;
+        if (word == "gcircle") fields >> c.r_start >> c.growth;
+        if (word == "scircle") fields >> c.speed_gain >> c.speed_gain2;
+        const auto bad = [&] { return std::runtime_error(name + ": bad circle record '" + word + line + "'"); };
+        if (!fields) throw bad();
+        std::string extra;
+        if (fields >> extra) {  // an optional "segment a" (MovingCircle::body_half_length)
+          if (extra != "segment" || !(fields >> c.body_half_length) || (fields >> extra)) throw bad();
+        }
+        demand_ok(j < n_obs ? b.add_obstacle(c) : b.add_risk(c), name + ": problem " + std::to_string(out.size()));
       }
     }
     if (!f) throw std::runtime_error(name + ": truncated");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "occnav/planning/footprint.hpp"
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
@@ -45,11 +46,15 @@ struct SharedOptions {
   double safety_margin = 0.1;   // safety_margin, m
   double obstacle_range = 15.0; // obstacle_range, m
   int guidance_samples = 200;   // guidance_samples
+  FootprintModel footprint = FootprintModel::kCapsule;  // footprint
 
   // Steps the previous solution is shifted for a control period of `control_period` s.
   int shift_for(double control_period) const;
-  // The guidance planner's settings: guidance_samples, margin = safety_margin, T_h = N·dt.
+  // The guidance planner's settings: guidance_samples, margin = safety_margin, T_h = N·dt, the
+  // footprint.
   GuidanceParams guidance() const;
+  // The robot's shape in the keep-out constraints (planning/footprint.hpp).
+  BodyShape body(const RobotSpec& robot) const { return body_shape(robot, footprint); }
 };
 SharedOptions read_shared_options(const ParamSet& p);
 
@@ -84,12 +89,18 @@ double approach_speed(const Observation& obs, double v_ref, double horizon_time)
 // of the robot's centre, nearest first (ties keep the observation's order). `order` is cleared.
 void obstacles_in_range(const Observation& obs, double range, std::vector<int>& order);
 
+// Makes `c` (its radius that of the obstacle or risk region alone) a keep-out constraint of the
+// robot's `body` (eqs. Gobs, Grisk with the footprint of planning/footprint.hpp): the radius (and
+// r_start) grows by the body's radius + `margin`, body_half_length is the body's.
+void fit_to_body(const BodyShape& body, double margin, solver::MovingCircle& c);
+
 // Appends the cover circles (box_cover, occlusion.hpp) of the obstacles of `order` to `b` as keep-out circles
-// moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), radius
-// + `inflate`; of an elongated box only the circles within `range` of the robot; nearest surface
-// first, at most `room` circles. Returns the first failed BranchSpec::add_obstacle (ok() when all fit).
-solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, double inflate, int room,
-                           double range, solver::BranchSpec& b);
+// moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), fitted
+// to `body` (fit_to_body); of an elongated box only the circles within `range` of the robot;
+// nearest surface first, at most `room` circles. Returns the first failed BranchSpec::add_obstacle
+// (ok() when all fit).
+solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, const BodyShape& body,
+                                         double margin, int room, double range, solver::BranchSpec& b);
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
 // probability are left to the caller).

@@ -47,7 +47,7 @@ class RolloutSearch {
  private:
   std::vector<double> speeds_;
   std::vector<solver::Input> trial_, escape_;
-  std::vector<Eigen::Vector2d> positions_;
+  std::vector<solver::State> positions_;
 };
 
 // Convenience form (allocates): a RolloutSearch of its own.

@@ -4,7 +4,8 @@
 //
 // One call of GuidancePlanner::plan():
 //   1. Obstacles: the bounding circles of the visible obstacles at their current positions,
-//      inflated by the robot's bounding radius + `margin`. (A snapshot: no space-time sampling.)
+//      inflated by the robot's radius (its bounding radius, or W/2 with
+//      GuidanceParams::footprint a capsule) + `margin`. (A snapshot: no space-time sampling.)
 //      Obstacles whose inflated circle already contains the robot are ignored for the edges that
 //      leave the start, so a robot brushing an inflated circle can still leave it.
 //   2. Sampling window: a rectangle aligned with the robot→goal direction u, spanning
@@ -44,6 +45,7 @@
 #include <vector>
 
 #include "occnav/core/geometry.hpp"
+#include "occnav/planning/footprint.hpp"
 #include "occnav/planning/observation.hpp"
 
 namespace occnav {
@@ -51,6 +53,10 @@ namespace occnav {
 struct GuidanceParams {
   int samples = 200;               // sample draws per call (free or not)
   double margin = 0.1;             // inflation beyond the robot's bounding radius, m
+  // The robot's radius in the inflation: its footprint's (footprint.hpp) swept radius, so W/2 for
+  // a capsule, the bounding radius for the circle. The path is the centre's and a car drives along
+  // it nearly aligned, so its half-width, not its half-diagonal, must clear an obstacle beside it.
+  FootprintModel footprint = FootprintModel::kCircle;
   double horizon_time = 6.0;       // T_h = N·dt, s (paper: 24 × 0.25 s)
   double window_back = 1.0;        // sampling window behind the robot, along robot→goal, m
   double window_ahead = 2.0;       // beyond min(goal distance, sensor range), m
@@ -118,7 +124,7 @@ class GuidancePlanner {
 
   GuidanceParams params_;
   std::vector<Circle> inflated_;
-  double inflate_ = 0.0;                       // robot bounding radius + margin, m
+  double inflate_ = 0.0;                       // robot radius + margin, m
   double progress_ = -1.0;                     // arc length reached along the reference path, m
   std::vector<unsigned char> contains_start_;  // inflated_[k] contains the start
   std::vector<Vec2> nodes_;

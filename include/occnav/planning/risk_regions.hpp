@@ -30,7 +30,9 @@
 //   * Containment rule. A circle that already contains the robot makes its branch infeasible at
 //     k = 0, where the state is fixed. The caller's constraint is ‖s(k) − c‖ ≥ r + r_robot +
 //     margin; so each radius is shrunk to r ≤ ‖c − p‖ − (r_robot + containment_clearance), with
-//     r_robot the robot's bounding radius and containment_clearance ≥ the caller's margin. If the
+//     r_robot the robot's bounding radius and containment_clearance ≥ the caller's margin (with a
+//     footprint shape, RiskRegionParams::body, its distance to c takes the place of
+//     ‖c − p‖ − r_robot). If the
 //     shrunk radius is below min_radius the circle is dropped. Shrinking (rather than dropping at
 //     once) keeps the regions continuous as the robot approaches an occluder's edge.
 //
@@ -50,6 +52,7 @@
 #include <vector>
 
 #include "occnav/core/geometry.hpp"
+#include "occnav/planning/footprint.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
 
@@ -63,6 +66,9 @@ struct RiskRegionParams {
   double v_floor = 0.5;                // speed used in eq. (risk_radius) when v < v_floor, m/s
   double r_max = 4.0;                  // cap on the radius, m
   double containment_clearance = 0.2;  // kept clear beyond the robot's bounding radius, m (≥ caller's margin)
+  // The robot's shape (footprint.hpp) in the caller's constraints: the containment rule keeps it
+  // + containment_clearance free at k = 0. A zero radius: the bounding circle.
+  BodyShape body;
   double min_radius = 0.1;             // circles shrunk below this are dropped, m
   // Time-indexed reachable sets (ours; false = the paper's circle at every step). With true, the
   // circle of step k has radius min(r, r_obs + v_obs,max·t_k): where a hidden obstacle leaving

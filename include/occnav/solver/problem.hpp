@@ -75,7 +75,13 @@ const char* to_string(InputCheck::Kind k);
 // A keep-out circle moving at constant velocity: centre at step j is c(j) = c0 + vel·j·Δt, where
 // j = 0 is the measured state s(0). Used for eq. (Gobs) (visible obstacles, with their predicted
 // motion) and eq. (Grisk) (risk regions, vel = 0). The constraint at state s(j), j = 1 … N, is
-//   g = r² − ‖(px, py) − c(j)‖² ≤ 0        (m²)
+//   g = r² − ‖q(j) − c(j)‖² ≤ 0        (m²)
+// where q is the point of the robot's axis segment {p + σ·h : |σ| ≤ a}, h = (cos θ, sin θ), nearest
+// to c: σ* = clamp((c − p)·h, −a, a). With a = body_half_length > 0 the robot is a capsule (the
+// segment swept by a disc; planning/footprint.hpp) and ‖q − c‖ is the distance from c to its axis,
+// so the constraint keeps the capsule out of the circle. g is continuously differentiable: by the
+// envelope theorem ∇_p g = −2(q − c) and ∂g/∂θ = −2(q − c)·σ*·(−sin θ, cos θ) in both the clamped
+// and the interior case. a = 0 is the paper's circle about the state point.
 struct MovingCircle {
   Eigen::Vector2d c0 = Eigen::Vector2d::Zero();   // centre at step 0, m
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // centre velocity, m/s
@@ -90,6 +96,8 @@ struct MovingCircle {
   // state (stage k's own input). Both ≥ 0; 0: the radius does not depend on the speed.
   double speed_gain = 0.0;   // s
   double speed_gain2 = 0.0;  // s²/m
+  // Half-length a of the robot's axis segment, m (≥ 0; 0: the state point itself).
+  double body_half_length = 0.0;
 
   Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
   double radius_at(int step, double dt) const {
@@ -100,6 +108,19 @@ struct MovingCircle {
   double radius_at(int step, double dt, double v) const {
     const double vp = v > 0.0 ? v : 0.0;
     return radius_at(step, dt) + (speed_gain + speed_gain2 * vp) * vp;
+  }
+  // The constrained point q of a state at p with heading (cos θ, sin θ), for centre `c`: the point
+  // of the axis segment nearest to c, m; its position σ* along the heading into *sigma.
+  Eigen::Vector2d body_point(const Eigen::Vector2d& p, double cos_theta, double sin_theta, const Eigen::Vector2d& c,
+                             double* sigma) const {
+    if (body_half_length == 0.0) {
+      *sigma = 0.0;
+      return p;
+    }
+    const double along = (c.x() - p.x()) * cos_theta + (c.y() - p.y()) * sin_theta;
+    const double s = along < -body_half_length ? -body_half_length : (along > body_half_length ? body_half_length : along);
+    *sigma = s;
+    return Eigen::Vector2d(p.x() + s * cos_theta, p.y() + s * sin_theta);
   }
   // d radius / d v at speed v (0 for v ≤ 0), s.
   double radius_speed_slope(double v) const { return v > 0.0 ? speed_gain + 2.0 * speed_gain2 * v : 0.0; }
@@ -120,6 +141,12 @@ struct BranchSpec {
   double consensus_weight = 1.0;
 
   int n_circles() const { return n_obstacles + n_risk; }
+  // Whether any circle constrains a robot axis segment (MovingCircle::body_half_length > 0).
+  bool any_body_segment() const {
+    for (int j = 0; j < n_circles(); ++j)
+      if (circles[j].body_half_length != 0.0) return true;
+    return false;
+  }
   // Appends a visible obstacle. Obstacles must be added before risk circles. Returns
   // kOutOfOrder (field n_risk) when called after add_risk, kCapacityExceeded (field circles) when
   // full; the branch is then unchanged.
@@ -131,6 +158,9 @@ struct BranchSpec {
   InputCheck add_risk(const Eigen::Vector2d& centre, double radius, double r_start, double growth);
   // Appends a risk circle whose radius grows with the speed (MovingCircle::speed_gain, speed_gain2).
   InputCheck add_speed_risk(const Eigen::Vector2d& centre, double radius, double speed_gain, double speed_gain2);
+  // Appends any risk circle, every field of `c` kept (the other add_risk forms build one with
+  // vel = 0 and body_half_length = 0). kCapacityExceeded when full (branch unchanged).
+  InputCheck add_risk(const MovingCircle& c);
 };
 
 // Weights of eq. (cost). Exact form used (k = 0 … N−1, u(−1) = ProblemSpec::u_prev):

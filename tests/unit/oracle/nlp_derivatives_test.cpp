@@ -1,6 +1,7 @@
 // Exact derivatives of the stacked CMPC NLP (ipopt_oracle.hpp) against central finite differences:
 // the objective gradient, every constraint row's Jacobian, the objective's Hessian and every row's
-// Hessian (the unicycle's cos/sin curvature and the circles' −2I included). Also the triplet
+// Hessian (the unicycle's cos/sin curvature and the circles' −2I included), for a point robot and
+// a capsule one. Also the triplet
 // structure Ipopt relies on: lower triangle, no duplicates, and rows/bounds as documented.
 #include "support/ipopt_oracle.hpp"
 #include "support/problem_io.hpp"
@@ -19,8 +20,9 @@ namespace {
 using Dense = std::vector<std::vector<double>>;
 
 // Two branches, N = 6, a moving obstacle and a static one in both, risk circles in branch 1,
-// consensus on states and inputs over 3 stages, acceleration rows on.
-solver::ProblemSpec small_problem() {
+// consensus on states and inputs over 3 stages, acceleration rows on. With `capsule` > 0 every
+// circle keeps out a robot axis segment of that half-length (MovingCircle::body_half_length).
+solver::ProblemSpec small_problem(double capsule = 0.0) {
   solver::ProblemSpec p;
   p.horizon = 6;
   p.dt = 0.25;
@@ -40,9 +42,14 @@ solver::ProblemSpec small_problem() {
       solver::demand_ok(b.add_risk({1.0, 1.0}, 0.5));
     }
     b.consensus_weight = z == 0 ? 0.3 : 0.7;
+    for (int j = 0; j < b.n_circles(); ++j) b.circles[j].body_half_length = capsule;
   }
   return p;
 }
+
+// The capsule half-length of each derivative test: the paper's point robot, and an axis long
+// enough that the nearest axis point is inside the segment for some rows and at an end for others.
+constexpr double kCapsules[] = {0.0, 0.6};
 
 // A generic point near the cold start (inputs and states perturbed, so no term vanishes).
 std::vector<double> test_point(const CmpcNlp& nlp, unsigned seed) {
@@ -99,7 +106,8 @@ TEST(CmpcNlp, ObjectiveIsTheWeightedBranchCost) {
 }
 
 TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
-  const CmpcNlp nlp(small_problem());
+  for (double capsule : kCapsules) {
+  const CmpcNlp nlp(small_problem(capsule));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   for (unsigned seed : {5u, 6u}) {
     const std::vector<double> x = test_point(nlp, seed);
@@ -116,14 +124,33 @@ TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
       }
     }
   }
+  }
 }
 
 // ∇²(objective) and ∇²(row r) one at a time: obj_factor/λ picks the term, the finite difference
 // is taken on the exact gradient (objective) or the exact Jacobian row (constraints).
 TEST(CmpcNlp, LagrangianHessianMatchesFiniteDifferencesTermByTerm) {
-  const CmpcNlp nlp(small_problem());
+  for (double capsule : kCapsules) {
+  SCOPED_TRACE("capsule half-length " + std::to_string(capsule));
+  const CmpcNlp nlp(small_problem(capsule));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   const std::vector<double> x = test_point(nlp, 7);
+  if (capsule > 0.0) {
+    // Both cases of the nearest axis point occur at this point: inside the segment and at an end.
+    int inside = 0, at_end = 0;
+    for (int r = 0; r < m; ++r) {
+      if (nlp.row(r).kind != CmpcNlp::RowKind::kCircle) continue;
+      const int z = nlp.row(r).branch, k = nlp.row(r).stage;
+      const solver::MovingCircle& c = nlp.problem().branches[z].circles[nlp.row(r).component];
+      const double th = x[nlp.index(z, k, solver::kItheta)];
+      double sigma = 0.0;
+      c.body_point({x[nlp.index(z, k, solver::kIpx)], x[nlp.index(z, k, solver::kIpy)]}, std::cos(th), std::sin(th),
+                   c.centre_at(k + 1, nlp.problem().dt), &sigma);
+      (std::abs(sigma) < capsule ? inside : at_end) += 1;
+    }
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(at_end, 0);
+  }
 
   // Objective
   {
@@ -164,10 +191,11 @@ TEST(CmpcNlp, LagrangianHessianMatchesFiniteDifferencesTermByTerm) {
   const solver::ProblemSpec& p = nlp.problem();
   const int circles = p.horizon * (p.branches[0].n_circles() + p.branches[1].n_circles());
   EXPECT_EQ(curved_rows, 2 * 2 * (p.horizon - 1) + circles);
+  }
 }
 
 TEST(CmpcNlp, HessianIsLowerTriangleWithoutDuplicates) {
-  const CmpcNlp nlp(small_problem());
+  const CmpcNlp nlp(small_problem(0.6));
   std::set<std::pair<int, int>> seen;
   for (int i = 0; i < nlp.nnz_hessian(); ++i) {
     const int r = nlp.hessian_rows()[i], c = nlp.hessian_cols()[i];

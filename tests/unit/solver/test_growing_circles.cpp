@@ -83,6 +83,44 @@ TEST(GrowingCircle, RecordedProblemsKeepTheGrowth) {
   EXPECT_EQ(b.circles[2].speed_gain2, 0.125);
 }
 
+TEST(GrowingCircle, RecordedProblemsKeepTheRobotAxis) {
+  std::vector<RecordedProblem> probs(1);
+  probs[0].source = "test";
+  probs[0].problem = testing::straight_run();
+  MovingCircle obstacle;
+  obstacle.c0 = {3.0, 1.0};
+  obstacle.vel = {0.0, -0.5};
+  obstacle.r = 1.2;
+  obstacle.body_half_length = 0.4;
+  ASSERT_TRUE(probs[0].problem.branches[0].add_obstacle(obstacle).ok());
+  MovingCircle risk;
+  risk.c0 = {5.0, 0.5};
+  risk.r = 2.0;
+  risk.r_start = 1.0;
+  risk.growth = 0.5;
+  risk.body_half_length = 2.25;
+  ASSERT_TRUE(probs[0].problem.branches[0].add_risk(risk).ok());
+  ASSERT_TRUE(probs[0].problem.branches[0].add_risk({6.0, 0.0}, 1.0).ok());
+  std::stringstream ss;
+  write_problems(ss, probs);
+  const std::vector<RecordedProblem> back = read_problems(ss, "mem");
+  ASSERT_EQ(back.size(), 1u);
+  const BranchSpec& b = back[0].problem.branches[0];
+  ASSERT_EQ(b.n_obstacles, 1);
+  ASSERT_EQ(b.n_risk, 2);
+  EXPECT_EQ(b.circles[0].body_half_length, 0.4);
+  EXPECT_EQ(b.circles[0].vel.y(), -0.5);
+  EXPECT_EQ(b.circles[1].body_half_length, 2.25);
+  EXPECT_EQ(b.circles[1].growth, 0.5);
+  EXPECT_EQ(b.circles[2].body_half_length, 0.0);
+  // A malformed tail is refused with the record named.
+  std::stringstream bad(ss.str().replace(ss.str().find("segment 0.4"), 11, "segment x"));
+  EXPECT_THROW(read_problems(bad, "bad.txt"), std::runtime_error);
+  // A negative half-length is refused by the problem's own check.
+  std::stringstream negative(ss.str().replace(ss.str().find("segment 0.4"), 11, "segment -1"));
+  EXPECT_THROW(read_problems(negative, "negative.txt"), std::runtime_error);
+}
+
 TEST(SeededStart, StartsFromTheRollOutOfTheSeedInputs) {
   // One iteration only, so the iterate is the seed's roll-out after one ADMM iteration; the report
   // says it was seeded and not warm-started, and the seed is used once.

@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace occnav::solver {
@@ -53,9 +55,17 @@ void make_speed_dependent(ProblemSpec& p, int branch) {
   }
 }
 
-void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false) {
+// Gives every circle of `branch` the robot's axis segment of half-length `a` (a capsule robot,
+// MovingCircle::body_half_length), so both the interior and the clamped case occur.
+void make_capsule(ProblemSpec& p, int branch, double a) {
+  BranchSpec& b = p.branches[branch];
+  for (int j = 0; j < b.n_circles(); ++j) b.circles[j].body_half_length = a;
+}
+
+void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false, double capsule = 0.0) {
   Fixture f(branch, with_accel_limit);
   if (speed_risk) make_speed_dependent(f.p, branch);
+  if (capsule > 0.0) make_capsule(f.p, branch, capsule);
   const int n = f.p.horizon;
   std::array<StageVec, kMaxHorizon> grad;
   std::array<StageMat, kMaxHorizon> d, e;
@@ -86,10 +96,22 @@ TEST(Lagrangian, GradientMatchesFiniteDifferencesWithSpeedDependentRisk) {
   for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) check_gradient(2, true, rule, true);
 }
 
+TEST(Lagrangian, GradientMatchesFiniteDifferencesWithACapsuleRobot) {
+  // Half-lengths that put the nearest axis point inside the segment for some circles and at an
+  // end for others (the fixture's circles lie 0.5–3 m from the path).
+  for (double a : {0.3, 1.5})
+    for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) {
+      check_gradient(0, false, rule, false, a);
+      check_gradient(2, true, rule, true, a);
+    }
+}
+
 TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
-  for (bool speed_risk : {false, true}) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const bool speed_risk = variant >= 1;
     Fixture f(2, true);
     if (speed_risk) make_speed_dependent(f.p, 2);
+    if (variant == 2) make_capsule(f.p, 2, 0.4);
     const int n = f.p.horizon;
     std::array<StageVec, kMaxHorizon> grad;
     std::array<StageMat, kMaxHorizon> d, e;
@@ -140,6 +162,41 @@ TEST(Lagrangian, FeasibilityOfASpeedDependentCircle) {
   // At half the speed everywhere (positions unchanged): 0.5 + 0.15 + 0.025 = 0.675 < 0.7.
   for (int k = 0; k < p.horizon; ++k) x[k](kIv) = 0.5;
   EXPECT_LE(feasibility(p, 0, x.data()).circle, 0.0);
+}
+
+TEST(Lagrangian, FeasibilityOfACapsuleRobot) {
+  // One step: s(1) = (0.25, 0) heading +x. A circle of radius r centred at (1.15, 0.6): the state
+  // point is √(0.9² + 0.6²) = 1.0817 m from its centre, an axis of half-length 0.4 reaches to
+  // √(0.5² + 0.6²) = 0.7810 m, one of half-length 1.2 passes 0.6 m beside it. feasibility()
+  // reports the penetration r − distance when positive.
+  ProblemSpec p = testing::straight_run();
+  p.horizon = 1;
+  const std::array<StageVec, kMaxHorizon> x = exact_rollout(p, Input(1.0, 0.0));
+  ASSERT_NEAR(x[0](kIpx), 0.25, 1e-15);
+  const std::array<std::pair<double, double>, 3> cases = {
+      {{0.0, std::hypot(0.9, 0.6)}, {0.4, std::hypot(0.5, 0.6)}, {1.2, 0.6}}};
+  for (const auto& [a, dist] : cases) {
+    for (double r : {0.5, dist + 0.05}) {
+      ProblemSpec q = p;
+      MovingCircle circle;
+      circle.c0 = {1.15, 0.6};
+      circle.r = r;
+      circle.body_half_length = a;
+      ASSERT_TRUE(q.branches[0].add_obstacle(circle).ok());
+      EXPECT_NEAR(feasibility(q, 0, x.data()).circle, std::max(0.0, r - dist), 1e-12) << "a = " << a << ", r = " << r;
+    }
+  }
+  // Turned to face +y: s(1) = (0, 0.25), the axis runs from y = −0.95 to y = 1.45 along x = 0; a
+  // circle of radius 1 at (0.9, 1.45) is 0.9 m from the axis end, so 0.1 m inside.
+  ProblemSpec q = p;
+  q.s0(2) = M_PI / 2;
+  const std::array<StageVec, kMaxHorizon> y = exact_rollout(q, Input(1.0, 0.0));
+  MovingCircle circle;
+  circle.c0 = {0.9, 1.45};
+  circle.r = 1.0;
+  circle.body_half_length = 1.2;
+  ASSERT_TRUE(q.branches[0].add_obstacle(circle).ok());
+  EXPECT_NEAR(feasibility(q, 0, y.data()).circle, 0.1, 1e-12);
 }
 
 }  // namespace
