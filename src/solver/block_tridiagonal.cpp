@@ -1,39 +1,53 @@
 // Block Cholesky of a block-tridiagonal SPD matrix (see the header for the layout).
 #include "occnav/solver/block_tridiagonal.hpp"
 
-#include <Eigen/Cholesky>
+#include <cmath>
 
 namespace occnav::solver {
 
 namespace {
 
-static_assert(kNx == 5, "lower_solve_5x5 is written for 5×5 blocks");
+static_assert(kNx == 5, "the kernels below are written for 5×5 blocks");
+constexpr int kN = kNx;
 
-// X = L⁻¹·B for a lower-triangular 5×5 L. The same operations, in the same order, as
-// `L.triangularView<Eigen::Lower>().solve(B)` of Eigen 3.4 in this build (SSE2, no FMA,
-// -ffp-contract=off: internal::triangular_solve_matrix with a 4-wide panel), so results are
-// bit-identical, without its generic blocked path (packing, gebp kernel), which cost ~15% of a
-// cmpc plan() in callgrind. Panel rows 0–3: column-oriented substitution with reciprocal pivots;
-// row 4: minus the dot product of L(4, 0..3) and the solved rows, accumulated from 0 in order (the
-// gebp kernel's scalar one-row path), then times the reciprocal pivot.
-StageMat lower_solve_5x5(const StageMat& l, const StageMat& b) {
-  StageMat x = b;
-  for (int i = 0; i < 4; ++i) {
-    const double a = 1.0 / l(i, i);
-    for (int j = 0; j < 5; ++j) {
-      x(i, j) *= a;
-      const double xi = x(i, j);
-      for (int r = i + 1; r < 4; ++r) x(r, j) -= xi * l(r, i);
+// In place: the lower triangle of `s` becomes its Cholesky factor L (s = L·Lᵀ; the strict upper
+// triangle is set to 0), inv(i) = 1 / L(i, i). Column by column (left-looking). Returns false when
+// a pivot is not positive (or NaN): s is not positive definite.
+inline bool cholesky_5x5(StageMat& s, StageVec& inv) {
+  for (int j = 0; j < kN; ++j) {
+    double dj = s(j, j);
+    for (int m = 0; m < j; ++m) dj -= s(j, m) * s(j, m);
+    if (!(dj > 0.0)) return false;
+    const double ljj = std::sqrt(dj);
+    const double r = 1.0 / ljj;
+    s(j, j) = ljj;
+    inv(j) = r;
+    for (int i = j + 1; i < kN; ++i) {
+      double v = s(i, j);
+      for (int m = 0; m < j; ++m) v -= s(i, m) * s(j, m);
+      s(i, j) = v * r;
+      s(j, i) = 0.0;
     }
   }
-  for (int j = 0; j < 5; ++j) {
-    double c = 0.0;
-    for (int p = 0; p < 4; ++p) c = l(4, p) * x(p, j) + c;
-    x(4, j) += -1.0 * c;
+  return true;
+}
+
+// y = L⁻¹·r (forward substitution with the reciprocal pivots).
+inline void lower_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+  for (int i = 0; i < kN; ++i) {
+    double v = y(i);
+    for (int m = 0; m < i; ++m) v -= l(i, m) * y(m);
+    y(i) = v * inv(i);
   }
-  const double a4 = 1.0 / l(4, 4);
-  for (int j = 0; j < 5; ++j) x(4, j) *= a4;
-  return x;
+}
+
+// y = L⁻ᵀ·r (backward substitution).
+inline void upper_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+  for (int i = kN - 1; i >= 0; --i) {
+    double v = y(i);
+    for (int m = i + 1; m < kN; ++m) v -= l(m, i) * y(m);
+    y(i) = v * inv(i);
+  }
 }
 
 }  // namespace
@@ -43,33 +57,65 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
   f.n = 0;
   for (int k = 0; k < n; ++k) {
     StageMat s = d[k];
-    s.diagonal().array() += damping;
+    for (int i = 0; i < kN; ++i) s(i, i) += damping;
     if (k > 0) {
-      // C_k·L_{k−1}ᵀ = E_k  ⇒  C_kᵀ = L_{k−1}^{−1}·E_kᵀ
-      f.c[k] = lower_solve_5x5(f.l[k - 1], e[k].transpose()).transpose();
-      // Schur complement: L_k·L_kᵀ = D_k − C_k·C_kᵀ
-      s.noalias() -= f.c[k] * f.c[k].transpose();
+      // C_k·L_{k−1}ᵀ = E_k: row i of C_k by forward substitution against L_{k−1}
+      const StageMat& lp = f.l[k - 1];
+      const StageVec& ip = f.inv_diag[k - 1];
+      StageMat& c = f.c[k];
+      const StageMat& ek = e[k];
+      for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < kN; ++j) {
+          double v = ek(i, j);
+          for (int m = 0; m < j; ++m) v -= c(i, m) * lp(j, m);
+          c(i, j) = v * ip(j);
+        }
+      // Schur complement D_k − C_k·C_kᵀ, lower triangle (the factorisation reads only that)
+      for (int i = 0; i < kN; ++i)
+        for (int j = 0; j <= i; ++j) {
+          double v = 0.0;
+          for (int m = 0; m < kN; ++m) v += c(i, m) * c(j, m);
+          s(i, j) -= v;
+        }
     }
-    Eigen::LLT<StageMat> llt(s);
-    if (llt.info() != Eigen::Success) return false;
-    f.l[k] = llt.matrixL();
+    if (!cholesky_5x5(s, f.inv_diag[k])) return false;
+    f.l[k] = s;
   }
   f.n = n;
   return true;
 }
+
 void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
   const int n = f.n;
   // Forward: L_k·y_k = b_k − C_k·y_{k−1}
   for (int k = 0; k < n; ++k) {
     StageVec r = b[k];
-    if (k > 0) r.noalias() -= f.c[k] * x[k - 1];
-    x[k] = f.l[k].triangularView<Eigen::Lower>().solve(r);
+    if (k > 0) {
+      const StageMat& c = f.c[k];
+      const StageVec& y = x[k - 1];
+      for (int i = 0; i < kN; ++i) {
+        double v = 0.0;
+        for (int m = 0; m < kN; ++m) v += c(i, m) * y(m);
+        r(i) -= v;
+      }
+    }
+    lower_solve(f.l[k], f.inv_diag[k], r);
+    x[k] = r;
   }
   // Backward: L_kᵀ·x_k = y_k − C_{k+1}ᵀ·x_{k+1}
   for (int k = n - 1; k >= 0; --k) {
     StageVec r = x[k];
-    if (k + 1 < n) r.noalias() -= f.c[k + 1].transpose() * x[k + 1];
-    x[k] = f.l[k].transpose().triangularView<Eigen::Upper>().solve(r);
+    if (k + 1 < n) {
+      const StageMat& c = f.c[k + 1];
+      const StageVec& xn = x[k + 1];
+      for (int i = 0; i < kN; ++i) {
+        double v = 0.0;
+        for (int m = 0; m < kN; ++m) v += c(m, i) * xn(m);
+        r(i) -= v;
+      }
+    }
+    upper_solve(f.l[k], f.inv_diag[k], r);
+    x[k] = r;
   }
 }
 

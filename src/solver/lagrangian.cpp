@@ -25,8 +25,6 @@ StageVec consensus_mask(const ProblemSpec& p) {
 
 namespace {
 
-using Jac3 = Eigen::Matrix<double, kNs, kNx>;
-
 // Input-limit row i of stage k (problem.hpp): g = a·(v_k, ω_k) + a_prev·v_{k−1} + b.
 struct LinearRow {
   Eigen::Vector2d a;
@@ -47,30 +45,13 @@ inline LinearRow input_row(const ProblemSpec& p, int i) {
   }
 }
 
-// H_kin of stage k, eq. (Hkin): h = s(k+1) − f(s(k), u(k), Δt), with Jacobians w.r.t. stage k
-// (jk) and w.r.t. stage k−1 (jp, state columns only).
-inline State kin_residual(const State& sk, const StageVec& xk, double dt, Jac3* jk, Jac3* jp) {
+// H_kin of stage k, eq. (Hkin): h = s(k+1) − f(s(k), u(k), Δt). Its Jacobians (with
+// respect to stage k, and to the state columns of stage k−1) are sparse; evaluate() uses them
+// entry by entry.
+inline State kin_residual(const State& sk, const StageVec& xk, double dt) {
   const double c = std::cos(sk(2)), s = std::sin(sk(2));
   const double v = xk(kIv), w = xk(kIw);
-  const State h(xk(kIpx) - sk(0) - v * dt * c, xk(kIpy) - sk(1) - v * dt * s, xk(kItheta) - sk(2) - w * dt);
-  if (jk) {
-    jk->setZero();
-    (*jk)(0, kIv) = -dt * c;
-    (*jk)(1, kIv) = -dt * s;
-    (*jk)(2, kIw) = -dt;
-    (*jk)(0, kIpx) = 1.0;
-    (*jk)(1, kIpy) = 1.0;
-    (*jk)(2, kItheta) = 1.0;
-  }
-  if (jp) {
-    jp->setZero();
-    (*jp)(0, kIpx) = -1.0;
-    (*jp)(0, kItheta) = v * dt * s;
-    (*jp)(1, kIpy) = -1.0;
-    (*jp)(1, kItheta) = -v * dt * c;
-    (*jp)(2, kItheta) = -1.0;
-  }
-  return h;
+  return State(xk(kIpx) - sk(0) - v * dt * c, xk(kIpy) - sk(1) - v * dt * s, xk(kItheta) - sk(2) - w * dt);
 }
 
 // kDerivs: also the gradient; kHess (only with kDerivs): also the Gauss-Newton Hessian blocks.
@@ -85,6 +66,8 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   const double c_acc = w.w_acc / (dt * dt);
   const double rho_kin = du.penalty_scale * p.penalties.rho_kin;
   const int n_in = input_rows(p);
+  std::array<LinearRow, kNumInputLimits> rows;
+  for (int i = 0; i < n_in; ++i) rows[i] = input_row(p, i);
   if constexpr (kDerivs) {
     for (int k = 0; k < n; ++k) {
       grad[k].setZero();
@@ -126,20 +109,68 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       }
     }
 
-    // H_kin, eq. (Hkin): λ_kinᵀh + ρ_kin‖h‖²
+    // H_kin, eq. (Hkin): λ_kinᵀh + ρ_kin‖h‖². The Jacobians are sparse (kin_residual); their
+    // products with m = λ_kin + 2ρ_kin·h and the Gauss-Newton blocks 2ρ_kin·JᵀJ are written out
+    // entry by entry (the generic 5×5 products were a third of a plan()).
     {
-      Jac3 jk, jp;
-      const State h = kin_residual(s_k, xk, dt, kDerivs ? &jk : nullptr, (kDerivs && has_prev) ? &jp : nullptr);
-      L += du.kin[k].dot(h) + rho_kin * h.squaredNorm();
+      const double cth = std::cos(s_k(2)), sth = std::sin(s_k(2));
+      const double v = xk(kIv), vdt = v * dt;
+      const State h(xk(kIpx) - s_k(0) - vdt * cth, xk(kIpy) - s_k(1) - vdt * sth, xk(kItheta) - s_k(2) - xk(kIw) * dt);
+      const State& lk = du.kin[k];
+      L += lk(0) * h(0) + lk(1) * h(1) + lk(2) * h(2) + rho_kin * (h(0) * h(0) + h(1) * h(1) + h(2) * h(2));
       if constexpr (kDerivs) {
-        const State m = du.kin[k] + 2.0 * rho_kin * h;
-        grad[k].noalias() += jk.transpose() * m;
-        if constexpr (kHess) d[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jk);
+        const double a = 2.0 * rho_kin;
+        const double m0 = lk(0) + a * h(0), m1 = lk(1) + a * h(1), m2 = lk(2) + a * h(2);
+        // ∂h/∂x_k: rows (−Δt·cosθ_k, 0, 1, 0, 0), (−Δt·sinθ_k, 0, 0, 1, 0), (0, −Δt, 0, 0, 1)
+        StageVec& gk = grad[k];
+        gk(kIv) -= dt * (cth * m0 + sth * m1);
+        gk(kIw) -= dt * m2;
+        gk(kIpx) += m0;
+        gk(kIpy) += m1;
+        gk(kItheta) += m2;
+        if constexpr (kHess) {
+          StageMat& dk = d[k];
+          const double adt = a * dt;
+          dk(kIv, kIv) += adt * dt;  // Δt²(cos² + sin²)
+          dk(kIv, kIpx) -= adt * cth;
+          dk(kIpx, kIv) -= adt * cth;
+          dk(kIv, kIpy) -= adt * sth;
+          dk(kIpy, kIv) -= adt * sth;
+          dk(kIw, kIw) += adt * dt;
+          dk(kIw, kItheta) -= adt;
+          dk(kItheta, kIw) -= adt;
+          dk(kIpx, kIpx) += a;
+          dk(kIpy, kIpy) += a;
+          dk(kItheta, kItheta) += a;
+        }
         if (has_prev) {
-          grad[k - 1].noalias() += jp.transpose() * m;
+          // ∂h/∂s(k) (state columns of stage k−1): rows (−1, 0, q0), (0, −1, q1), (0, 0, −1)
+          // with q0 = vΔt·sinθ_k, q1 = −vΔt·cosθ_k
+          const double q0 = vdt * sth, q1 = -vdt * cth;
+          StageVec& gp = grad[k - 1];
+          gp(kIpx) -= m0;
+          gp(kIpy) -= m1;
+          gp(kItheta) += q0 * m0 + q1 * m1 - m2;
           if constexpr (kHess) {
-            d[k - 1].noalias() += (2.0 * rho_kin) * (jp.transpose() * jp);
-            e[k].noalias() += (2.0 * rho_kin) * (jk.transpose() * jp);
+            StageMat& dp = d[k - 1];
+            dp(kIpx, kIpx) += a;
+            dp(kIpy, kIpy) += a;
+            dp(kIpx, kItheta) -= a * q0;
+            dp(kItheta, kIpx) -= a * q0;
+            dp(kIpy, kItheta) -= a * q1;
+            dp(kItheta, kIpy) -= a * q1;
+            dp(kItheta, kItheta) += a * (q0 * q0 + q1 * q1 + 1.0);
+            // 2ρ·(∂h/∂x_k)ᵀ(∂h/∂s(k)); the (v, θ) entry is −Δt(cosθ·q0 + sinθ·q1) = 0
+            StageMat& ek = e[k];
+            const double adt = a * dt;
+            ek(kIv, kIpx) += adt * cth;
+            ek(kIv, kIpy) += adt * sth;
+            ek(kIw, kItheta) += adt;
+            ek(kIpx, kIpx) -= a;
+            ek(kIpx, kItheta) += a * q0;
+            ek(kIpy, kIpy) -= a;
+            ek(kIpy, kItheta) += a * q1;
+            ek(kItheta, kItheta) -= a;
           }
         }
       }
@@ -182,7 +213,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     {
       const double rho = du.penalty_scale * p.penalties.rho_input;
       for (int i = 0; i < n_in; ++i) {
-        const LinearRow r = input_row(p, i);
+        const LinearRow& r = rows[i];
         const double lam = du.input[k](i);
         const double g = r.a.dot(xk.head<2>()) + r.a_prev * u_before(0) + r.b;
         if (g <= 0.0 && lam == 0.0) continue;
@@ -253,7 +284,7 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
   for (int k = 0; k < p.horizon; ++k) {
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
     const Input u_before = k > 0 ? input_of(x[k - 1]) : p.u_prev;
-    const State h = kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
+    const State h = kin_residual(s_k, x[k], p.dt);
     f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {
@@ -282,7 +313,7 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
     const Input u_before = k > 0 ? input_of(x[k - 1]) : p.u_prev;
     // eq. (constrained3): λ_kin ← λ_kin + 2ρ_kin·H_kin
-    du.kin[k] += 2.0 * rho.rho_kin * kin_residual(s_k, x[k], p.dt, nullptr, nullptr);
+    du.kin[k] += 2.0 * rho.rho_kin * kin_residual(s_k, x[k], p.dt);
     // eqs. (constrained1), (constrained2), with the max of the standard inequality update
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     for (int j = 0; j < br.n_circles(); ++j) {

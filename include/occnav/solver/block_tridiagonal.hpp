@@ -1,6 +1,8 @@
 // Symmetric positive-definite block-tridiagonal systems with 5×5 blocks: the Newton matrix of one
 // branch in stage ordering (problem.hpp). Block Cholesky factorisation H = L·Lᵀ with L block lower
-// bidiagonal, O(N) work, fixed-size Eigen blocks, no heap.
+// bidiagonal, O(N) work, no heap. The 5×5 kernels (Cholesky of a pivot block, C_k, the Schur
+// complement, the triangular solves) are written out with fixed trip counts and use the stored
+// reciprocals of L_k's diagonal, so no division is on the dependent path of a solve.
 //
 //       ⎡ D_0  E_1ᵀ             ⎤            ⎡ L_0               ⎤
 //   H = ⎢ E_1  D_1  E_2ᵀ        ⎥ ,     L =  ⎢ C_1  L_1          ⎥
@@ -18,6 +20,7 @@ namespace occnav::solver {
 struct BlockTridiagonalFactor {
   std::array<StageMat, kMaxHorizon> l{};  // lower-triangular diagonal factors L_k
   std::array<StageMat, kMaxHorizon> c{};  // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
+  std::array<StageVec, kMaxHorizon> inv_diag{};  // 1 / L_k(i, i)
   int n = 0;                              // number of block rows of the last factorisation
 };
 
