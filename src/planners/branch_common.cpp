@@ -32,7 +32,7 @@ ParamDecl rho_input_param() {
 
 ParamDecl warm_start_shift_param() {
   return {"warm_start_shift", ParamKind::kInteger, -1.0, "steps", -1, solver::kMaxHorizon, {},
-          "steps the previous solution is shifted; -1: round(control period / dt)"};
+          "steps the previous solution is shifted; -1: control period / dt (fractional: interpolated)"};
 }
 
 std::vector<ParamDecl> scope_params(const std::string& guidance_note) {
@@ -58,8 +58,8 @@ SharedOptions read_shared_options(const ParamSet& p) {
   return o;
 }
 
-int SharedOptions::shift_for(double control_period) const {
-  return warm_start_shift >= 0 ? warm_start_shift : static_cast<int>(std::lround(control_period / dt));
+double SharedOptions::shift_for(double control_period) const {
+  return warm_start_shift >= 0 ? static_cast<double>(warm_start_shift) : control_period / dt;
 }
 
 GuidanceParams SharedOptions::guidance() const {
@@ -137,6 +137,7 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
     Circle c;
     Vec2 vel;
     double dist;
+    std::int64_t id;  // circle_id of the obstacle's cover circle
   };
   // Scratch kept per thread (branches may be filled in parallel): no allocation once grown.
   thread_local std::vector<Piece> pieces;
@@ -146,9 +147,11 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
   for (int idx : order) {
     const auto& o = obs.obstacles[idx];
     obstacle_cover(o, cover);
-    for (const Circle& c : cover) {
+    for (std::size_t i = 0; i < cover.size(); ++i) {
+      const Circle& c = cover[i];
       const double d = distance(c.c, obs.pose.p) - c.r;
-      if (cover.size() == 1 || d <= range) pieces.push_back({c, o.velocity, d});
+      if (cover.size() == 1 || d <= range)
+        pieces.push_back({c, o.velocity, d, circle_id(CircleKind::kVisible, o.id, static_cast<std::int64_t>(i))});
     }
   }
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& p, const Piece& q) { return p.dist < q.dist; });
@@ -157,6 +160,7 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
     c.c0 = Eigen::Vector2d(pieces[i].c.c.x, pieces[i].c.c.y);
     c.vel = Eigen::Vector2d(pieces[i].vel.x, pieces[i].vel.y);
     c.r = pieces[i].c.r + inflate;
+    c.id = pieces[i].id;
     if (const solver::InputCheck added = b.add_obstacle(c); !added.ok()) return added;
   }
   return {};

@@ -279,6 +279,9 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
       added = rc.speed_gain > 0.0 || rc.speed_gain2 > 0.0
                   ? b.add_speed_risk(c, rc.circle.r + inflate, rc.speed_gain, rc.speed_gain2)
                   : b.add_risk(c, rc.circle.r + inflate, rc.r_start + inflate, rc.growth);
+      // Identity: the occluder piece of its region, the tangent line and i of eq. (centers).
+      const std::int64_t piece = (static_cast<std::int64_t>(regions_[rc.region].piece) << 12) | (rc.line << 11) | (rc.index & 0x7FF);
+      if (added.ok()) b.circles[b.n_circles() - 1].id = branch::circle_id(branch::CircleKind::kRisk, rc.obstacle_id, piece);
     }
     if (!added.ok()) return added;
   }

@@ -327,6 +327,7 @@ solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, con
       solver::MovingCircle mc;
       mc.c0 = Eigen::Vector2d(c.c.x, c.c.y);
       mc.r = c.r + inflate;
+      mc.id = branch::circle_id(branch::CircleKind::kHypothesis, active_[i], 0);
       if (!(added = spec.add_obstacle(mc)).ok()) return added;
     }
   }

@@ -116,13 +116,14 @@ void select_occluded_regions(const Observation& obs, int max_regions, std::vecto
   const double half_fov = 0.5 * obs.sensor.fov;
   std::vector<Circle> cover;
   // One box (the obstacle's, or one part of another shape) and the circle that bounds it.
-  const auto add_regions = [&](int k, int id, const OrientedBox& box, const Circle& bound) {
+  const auto add_regions = [&](int k, int id, int part, const OrientedBox& box, const Circle& bound) {
     box_cover(box, bound.r, cover);
     // A square: its bounding circle (the paper). An elongated box: the two end pieces, each with
     // the lines that are edges of the whole box's shadow.
     const int n = static_cast<int>(cover.size());
     for (int piece : {0, n - 1}) {
       OccludedRegion reg = make_occluded_region(obs.pose, n == 1 ? bound : cover[piece], k, id);
+      reg.piece = 2 * part + (piece == 0 ? 0 : 1);
       const TangentLines& t = reg.lines;
       if (t.robot_inside) continue;                                        // rule (a)
       if (t.length >= obs.sensor.range) continue;                          // rule (b)
@@ -138,11 +139,14 @@ void select_occluded_regions(const Observation& obs, int max_regions, std::vecto
   for (int k = 0; k < static_cast<int>(obs.obstacles.size()); ++k) {
     const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
     if (o.parts.empty()) {
-      add_regions(k, o.id, o.box, o.bound);
+      add_regions(k, o.id, 0, o.box, o.bound);
       continue;
     }
     // Any other shape: every part is an occluder of its own (risk regions from any shape).
-    for (const ObstaclePart& p : o.parts) add_regions(k, o.id, p.box, {p.box.c, p.bound_r});
+    for (int part = 0; part < static_cast<int>(o.parts.size()); ++part) {
+      const ObstaclePart& p = o.parts[static_cast<std::size_t>(part)];
+      add_regions(k, o.id, part, p.box, {p.box.c, p.bound_r});
+    }
   }
   // Nearest first by centre distance; ties by id, then index (deterministic).
   std::sort(out.begin(), out.end(), [](const OccludedRegion& a, const OccludedRegion& b) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 namespace occnav::solver {
 
@@ -142,6 +143,94 @@ double newton_step(const ProblemSpec& p, int z, BranchWork& b, const ConsensusTe
   return 0.0;
 }
 
+// Warm start: moves the previous solution of one branch (primal and multipliers) `shift` stages
+// earlier in time. The integer part shifts whole stages, the new last stages repeating the last
+// input rolled out through eq. (ctrl system detail) and the last multipliers; a fractional part f
+// then interpolates, stage k becoming (1 − f)·stage k + f·stage k+1 (beyond the horizon: one more
+// roll-out stage). `n_circles`: the previous solve's circle count (the multiplier rows in use).
+void shift_warm_start(const ProblemSpec& p, double shift, int n_circles, BranchWork& b) {
+  const int n = p.horizon;
+  const int whole = static_cast<int>(shift);
+  const double f = shift - whole;
+  BranchDuals& du = b.duals;
+  auto roll_out = [&](const StageVec& prev) {
+    StageVec x;
+    x.head<kNu>() = prev.head<kNu>();
+    x.tail<kNs>() = unicycle_step(state_of(prev), input_of(prev), p.dt);
+    return x;
+  };
+  if (whole > 0) {
+    for (int k = 0; k + whole < n; ++k) {
+      b.x[k] = b.x[k + whole];
+      du.kin[k] = du.kin[k + whole];
+      du.circle[k] = du.circle[k + whole];
+      du.input[k] = du.input[k + whole];
+      du.cons[k] = du.cons[k + whole];
+    }
+    for (int k = n - whole; k < n; ++k) {
+      b.x[k] = roll_out(b.x[k - 1]);
+      du.kin[k] = du.kin[k - 1];
+      du.circle[k] = du.circle[k - 1];
+      du.input[k] = du.input[k - 1];
+      du.cons[k].setZero();
+    }
+  }
+  if (f > 0.0) {
+    const double g = 1.0 - f;
+    const StageVec beyond = roll_out(b.x[n - 1]);
+    for (int k = 0; k < n; ++k) {
+      const bool last = k + 1 == n;  // the next stage is the roll-out; multipliers repeat
+      b.x[k] = g * b.x[k] + f * (last ? beyond : b.x[k + 1]);
+      if (last) {
+        du.cons[k] = g * du.cons[k];
+        continue;
+      }
+      du.kin[k] = g * du.kin[k] + f * du.kin[k + 1];
+      du.input[k] = g * du.input[k] + f * du.input[k + 1];
+      du.cons[k] = g * du.cons[k] + f * du.cons[k + 1];
+      for (int j = 0; j < n_circles; ++j) du.circle[k][j] = g * du.circle[k][j] + f * du.circle[k + 1][j];
+    }
+  }
+}
+
+// Warm start: the circle multipliers of the previous solve (ids old_ids[0, old_n), the first
+// old_obstacles of them obstacles) moved to the slots of the same circles in `now` by
+// MovingCircle::id, kind by kind; circles not matched start at 0 (MovingCircle::id documents the
+// rule for circles without an id).
+void remap_circle_duals(const BranchSpec& now, const std::int64_t* old_ids, int old_obstacles, int old_n, int horizon,
+                        BranchDuals& du) {
+  const int n_now = now.n_circles();
+  std::array<int, kMaxCirclesPerStep> src{};
+  std::array<bool, kMaxCirclesPerStep> used{};
+  bool identity = n_now == old_n;
+  for (int j = 0; j < n_now; ++j) {
+    const bool obstacle = j < now.n_obstacles;
+    const int lo = obstacle ? 0 : old_obstacles, hi = obstacle ? old_obstacles : old_n;
+    const std::int64_t id = now.circles[j].id;
+    src[j] = -1;
+    if (id < 0) {
+      if (n_now == old_n && j >= lo && j < hi && old_ids[j] < 0) src[j] = j;
+    } else if (j >= lo && j < hi && !used[j] && old_ids[j] == id) {
+      src[j] = j;  // same slot: the common case
+    } else {
+      for (int i = lo; i < hi; ++i)
+        if (!used[i] && old_ids[i] == id) {
+          src[j] = i;
+          break;
+        }
+    }
+    if (src[j] >= 0) used[src[j]] = true;
+    identity = identity && src[j] == j;
+  }
+  if (identity) return;
+  for (int k = 0; k < horizon; ++k) {
+    auto& row = du.circle[k];
+    const auto old = row;
+    for (int j = 0; j < n_now; ++j) row[j] = src[j] >= 0 ? old[src[j]] : 0.0;
+    for (int j = n_now; j < kMaxCirclesPerStep; ++j) row[j] = 0.0;
+  }
+}
+
 // Eq. (unconstrainted) and eqs. (constrained1)–(constrained3) for one branch in one ADMM iteration.
 void branch_iteration(const ProblemSpec& p, int z, BranchWork& b, const ConsensusTerm& cons, PenaltyRule rule,
                       const InnerOptions& in) {
@@ -178,7 +267,9 @@ struct ConsensusSolver::Workspace {
   SolveReport report;
   bool has_warm = false;
   int warm_horizon = 0, warm_branches = 0;
-  std::array<int, kMaxBranches> warm_circles{};
+  std::array<int, kMaxBranches> warm_circles{};    // circle count of each branch at the last solve
+  std::array<int, kMaxBranches> warm_obstacles{};  // obstacle count of each branch at the last solve
+  std::array<std::array<std::int64_t, kMaxCirclesPerStep>, kMaxBranches> warm_ids{};  // their MovingCircle::id
   std::array<Input, kMaxHorizon> seed{};  // seed_rollout() inputs
   int seed_n = 0;
   int calls = 0;
@@ -240,7 +331,7 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
   const bool warm = !seeded && o.warm_start && w.has_warm && w.warm_horizon == n && w.warm_branches == nb;
   rep.warm_started = warm;
   rep.seeded = seeded;
-  const int shift = std::clamp(o.warm_start_shift, 0, n - 1);
+  const double shift = std::isfinite(o.warm_start_shift) ? std::clamp(o.warm_start_shift, 0.0, n - 1.0) : 0.0;
   for (int z = 0; z < nb; ++z) {
     BranchWork& b = w.branch[z];
     b.report = BranchReport{};
@@ -258,34 +349,14 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
         b.x[k] << u, s;
       }
     } else if (warm) {
-      // Shift the previous solution (primal and duals) by `shift` stages; the new last stages repeat
-      // the last input, rolled out through eq. (ctrl system detail).
-      if (shift > 0) {
-        for (int k = 0; k + shift < n; ++k) {
-          b.x[k] = b.x[k + shift];
-          b.duals.kin[k] = b.duals.kin[k + shift];
-          b.duals.circle[k] = b.duals.circle[k + shift];
-          b.duals.input[k] = b.duals.input[k + shift];
-          b.duals.cons[k] = b.duals.cons[k + shift];
-        }
-        for (int k = n - shift; k < n; ++k) {
-          const StageVec& prev = b.x[k - 1];
-          b.x[k].head<kNu>() = prev.head<kNu>();
-          b.x[k].tail<kNs>() = unicycle_step(state_of(prev), input_of(prev), p.dt);
-          b.duals.kin[k] = b.duals.kin[k - 1];
-          b.duals.circle[k] = b.duals.circle[k - 1];
-          b.duals.input[k] = b.duals.input[k - 1];
-          b.duals.cons[k].setZero();
-        }
-      }
+      shift_warm_start(p, shift, w.warm_circles[z], b);
+      remap_circle_duals(p.branches[z], w.warm_ids[z].data(), w.warm_obstacles[z], w.warm_circles[z], n, b.duals);
       // Heading unwrapping: the measured θ may have jumped by a multiple of 2π (the car wraps its
       // heading to (−π, π]); shift the warm start's headings by the same multiple so that s(1)
       // stays next to s(0), otherwise H_kin sees a 2π turn in one step.
       const double turns = std::round((b.x[0](kItheta) - p.s0(2)) / (2.0 * kPi));
       if (turns != 0.0)
         for (int k = 0; k < n; ++k) b.x[k](kItheta) -= turns * 2.0 * kPi;
-      if (w.warm_circles[z] != p.branches[z].n_circles())
-        for (auto& row : b.duals.circle) row.fill(0.0);
       for (int k = nc; k < n; ++k) b.duals.cons[k].setZero();
       b.duals.penalty_scale = 1.0;
     } else {
@@ -444,7 +515,12 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
   w.has_warm = rep.finite;
   w.warm_horizon = n;
   w.warm_branches = nb;
-  for (int z = 0; z < nb; ++z) w.warm_circles[z] = p.branches[z].n_circles();
+  for (int z = 0; z < nb; ++z) {
+    const BranchSpec& br = p.branches[z];
+    w.warm_circles[z] = br.n_circles();
+    w.warm_obstacles[z] = br.n_obstacles;
+    for (int j = 0; j < br.n_circles(); ++j) w.warm_ids[z][j] = br.circles[j].id;
+  }
   rep.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return rep;
 }

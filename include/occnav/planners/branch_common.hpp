@@ -5,6 +5,8 @@
 // construction; only the mathematics that is the same lives here.
 #pragma once
 
+#include <cstdint>
+
 #include <string>
 #include <vector>
 
@@ -46,12 +48,23 @@ struct SharedOptions {
   double obstacle_range = 15.0; // obstacle_range, m
   int guidance_samples = 200;   // guidance_samples
 
-  // Steps the previous solution is shifted for a control period of `control_period` s.
-  int shift_for(double control_period) const;
+  // Stages the previous solution is shifted for a control period of `control_period` s: the
+  // warm_start_shift parameter, or (−1) control_period / dt, a fractional number of stages.
+  double shift_for(double control_period) const;
   // The guidance planner's settings: guidance_samples, margin = safety_margin, T_h = N·dt.
   GuidanceParams guidance() const;
 };
 SharedOptions read_shared_options(const ParamSet& p);
+
+// Identity of a solver circle across plan() calls (solver::MovingCircle::id, the warm start of its
+// multipliers): the kind of circle, the obstacle it comes from (VisibleObstacle::id, or a
+// hypothesis index) and the piece of it (cover circle, or region piece, line and index). −1
+// when obstacle < 0 (no identity). obstacle < 2³¹, piece < 2²⁴.
+enum class CircleKind : std::int64_t { kVisible = 0, kRisk = 1, kHypothesis = 2 };
+inline std::int64_t circle_id(CircleKind kind, int obstacle, std::int64_t piece) {
+  if (obstacle < 0) return -1;
+  return (static_cast<std::int64_t>(kind) << 56) | (static_cast<std::int64_t>(obstacle) << 24) | (piece & 0xFFFFFF);
+}
 
 // Measured state s(0), previous input u(−1), reference speed (`v_ref_param` < 0 takes the
 // observation's) and input limits (speed range, curvature tan(δ_max)/L, acceleration) of `p`.

@@ -70,6 +70,10 @@ bool paper_region_contains(const PaperSlopes& m, Vec2 p_body);
 struct OccludedRegion {
   int obstacle_index = -1;     // index into Observation::obstacles
   int obstacle_id = -1;        // VisibleObstacle::id
+  // Which piece of the obstacle the occluder circle is: 2·part + end, with part the index into
+  // VisibleObstacle::parts (0 for a box) and end 0 for the first cover piece (or the bounding
+  // circle of a square), 1 for the last. With obstacle_id, the region's identity across steps.
+  int piece = 0;
   Circle occluder;             // occluder's bounding circle, world frame (r = r_obs)
   Vec2 apex;                   // robot centre p = (p_x, p_y), world frame
   double robot_heading = 0.0;  // θ used for the body frame (the paper's R), rad

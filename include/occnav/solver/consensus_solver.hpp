@@ -39,7 +39,8 @@
 // iterations once its deadline passes (SolveReport::deadline_stop); without one nothing changes.
 //
 // Between control steps call solve() again with the new measured state: the previous solution,
-// shifted by SolverOptions::warm_start_shift steps, is the starting point (primal and duals).
+// shifted by SolverOptions::warm_start_shift stages, is the starting point (primal and duals;
+// circle multipliers follow their circle by MovingCircle::id).
 #pragma once
 
 #include "occnav/solver/block_tridiagonal.hpp"
@@ -140,7 +141,10 @@ struct SolverOptions {
   double penalty_growth = 4.0;
   double penalty_scale_max = 256.0;
   bool warm_start = true;        // start from the previous solution (primal and duals)
-  int warm_start_shift = 1;      // steps the previous solution is shifted (1 per control step)
+  // Stages the previous solution is shifted by (the time since the last solve over Δt; may be
+  // fractional: a control period of 0.1 s at Δt = 0.25 s is 0.4, the warm start is then
+  // interpolated linearly between consecutive stages, primal and multipliers).
+  double warm_start_shift = 1.0;
   bool parallel = true;          // branches in a tbb::parallel_for (caller's arena)
   FaultInjection fault;
 
@@ -209,8 +213,8 @@ class ConsensusSolver {
   // Solves `p`. It is validated first: bad data give status kBadInput with SolveReport::input
   // naming the field, and leave the warm start, the last problem and the call count as they were
   // (never an exception). The returned reference stays valid until the next call. Warm-starts when the previous solve had the same horizon and
-  // branch count and was finite; circle multipliers are kept only where a branch's circle count is
-  // unchanged (keep circle slots stable between calls to benefit).
+  // branch count and was finite; circle multipliers follow MovingCircle::id (circles without an id
+  // keep theirs only where a branch's circle count is unchanged).
   const SolveReport& solve(const ProblemSpec& p);
 
   // Forgets the warm start (next solve starts cold: inputs u_prev clamped to limits, rolled out).

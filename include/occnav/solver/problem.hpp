@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace occnav::solver {
@@ -90,6 +91,14 @@ struct MovingCircle {
   // state (stage k's own input). Both ≥ 0; 0: the radius does not depend on the speed.
   double speed_gain = 0.0;   // s
   double speed_gain2 = 0.0;  // s²/m
+  // Identity of the circle across solve() calls (ConsensusSolver's warm start): its multipliers
+  // λ_obs / λ_risk follow the circle of the previous solve with the same id and kind (obstacle or
+  // risk), wherever its slot is now; a circle with an id not seen before starts at 0. The callers
+  // (planners) derive it from the obstacle's or risk region's identity; ids should be unique within
+  // one branch's obstacles and within its risk circles. −1: no identity (its multipliers are kept
+  // only when the branch's circle count is unchanged and the same slot had no identity either).
+  // Does not enter the problem's arithmetic.
+  std::int64_t id = -1;
 
   Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
   double radius_at(int step, double dt) const {

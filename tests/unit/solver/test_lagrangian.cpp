@@ -108,6 +108,59 @@ TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
   }
 }
 
+// On the dynamics (H_kin = 0), with λ_kin = 0, no circle and every input limit inactive, the
+// curvature that Gauss-Newton drops (Σ(λ + 2ρh)·∇²h) vanishes, so the assembled blocks must equal
+// the exact Hessian of L_z, here by central differences of the gradient: checks the written-out
+// 2ρ_kin·JᵀJ entries of H_kin, the cost terms and the consensus diagonal.
+TEST(Lagrangian, GaussNewtonBlocksEqualTheHessianOnTheDynamics) {
+  ProblemSpec p = testing::straight_run();
+  p.penalties.rho_kin = 3.0;
+  p.limits.v_max = 10.0;
+  p.limits.kappa_max = 10.0;
+  p.limits.a_max = 0.0;
+  const int n = p.horizon;
+  std::array<StageVec, kMaxHorizon> x, target;
+  State s = p.s0;
+  for (int k = 0; k < n; ++k) {
+    const Input u(1.2 + 0.05 * k, 0.3 * std::sin(0.4 * k));  // turning: cos θ, sin θ vary
+    s = unicycle_step(s, u, p.dt);
+    x[k] << u, s;
+    target[k] = x[k] + StageVec::Constant(0.05);
+  }
+  BranchDuals duals;
+  duals.set_zero();
+  ConsensusTerm cons;
+  cons.target = target.data();
+  cons.n_steps = 4;
+  cons.rho = 0.7;
+  cons.mask = consensus_mask(p);
+  std::array<StageVec, kMaxHorizon> grad, gp, gm;
+  std::array<StageMat, kMaxHorizon> d, e;
+  linearize(p, 0, x.data(), duals, cons, PenaltyRule::kPositive, grad.data(), d.data(), e.data());
+  const double h = 1e-6;
+  double max_err = 0.0, max_h = 0.0;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < kNx; ++i) {
+      auto xp = x, xm = x;
+      xp[k](i) += h;
+      xm[k](i) -= h;
+      gradient(p, 0, xp.data(), duals, cons, PenaltyRule::kPositive, gp.data());
+      gradient(p, 0, xm.data(), duals, cons, PenaltyRule::kPositive, gm.data());
+      // Column (k, i) of the Hessian: rows of stages k−1, k, k+1 (zero elsewhere).
+      for (int r = 0; r < n; ++r)
+        for (int c = 0; c < kNx; ++c) {
+          const double fd = (gp[r](c) - gm[r](c)) / (2.0 * h);
+          double gn = 0.0;
+          if (r == k) gn = d[k](c, i);
+          else if (r == k + 1) gn = e[k + 1](c, i);
+          else if (r + 1 == k) gn = e[k](i, c);
+          max_err = std::max(max_err, std::abs(fd - gn));
+          max_h = std::max(max_h, std::abs(gn));
+        }
+    }
+  EXPECT_LT(max_err, 1e-5 * max_h) << "max |H| = " << max_h;
+}
+
 // The exact unicycle roll-out of a constant input from p.s0, as stage vectors.
 std::array<StageVec, kMaxHorizon> exact_rollout(const ProblemSpec& p, const Input& u) {
   std::array<StageVec, kMaxHorizon> x;
