@@ -14,16 +14,20 @@ constexpr int kN = kNx;
 // triangle is set to 0), inv(i) = 1 / L(i, i). Column by column (left-looking). Returns false when
 // a pivot is not positive (or NaN): s is not positive definite.
 inline bool cholesky_5x5(StageMat& s, StageVec& inv) {
+  #pragma GCC unroll 5
   for (int j = 0; j < kN; ++j) {
     double dj = s(j, j);
+    #pragma GCC unroll 5
     for (int m = 0; m < j; ++m) dj -= s(j, m) * s(j, m);
     if (!(dj > 0.0)) return false;
     const double ljj = std::sqrt(dj);
     const double r = 1.0 / ljj;
     s(j, j) = ljj;
     inv(j) = r;
+    #pragma GCC unroll 5
     for (int i = j + 1; i < kN; ++i) {
       double v = s(i, j);
+      #pragma GCC unroll 5
       for (int m = 0; m < j; ++m) v -= s(i, m) * s(j, m);
       s(i, j) = v * r;
       s(j, i) = 0.0;
@@ -34,8 +38,10 @@ inline bool cholesky_5x5(StageMat& s, StageVec& inv) {
 
 // y = L⁻¹·r (forward substitution with the reciprocal pivots).
 inline void lower_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+  #pragma GCC unroll 5
   for (int i = 0; i < kN; ++i) {
     double v = y(i);
+    #pragma GCC unroll 5
     for (int m = 0; m < i; ++m) v -= l(i, m) * y(m);
     y(i) = v * inv(i);
   }
@@ -43,8 +49,10 @@ inline void lower_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
 
 // y = L⁻ᵀ·r (backward substitution).
 inline void upper_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+  #pragma GCC unroll 5
   for (int i = kN - 1; i >= 0; --i) {
     double v = y(i);
+    #pragma GCC unroll 5
     for (int m = i + 1; m < kN; ++m) v -= l(m, i) * y(m);
     y(i) = v * inv(i);
   }
@@ -57,6 +65,7 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
   f.n = 0;
   for (int k = 0; k < n; ++k) {
     StageMat s = d[k];
+    #pragma GCC unroll 5
     for (int i = 0; i < kN; ++i) s(i, i) += damping;
     if (k > 0) {
       // C_k·L_{k−1}ᵀ = E_k: row i of C_k by forward substitution against L_{k−1}
@@ -64,16 +73,22 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
       const StageVec& ip = f.inv_diag[k - 1];
       StageMat& c = f.c[k];
       const StageMat& ek = e[k];
+      #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i)
+        #pragma GCC unroll 5
         for (int j = 0; j < kN; ++j) {
           double v = ek(i, j);
+          #pragma GCC unroll 5
           for (int m = 0; m < j; ++m) v -= c(i, m) * lp(j, m);
           c(i, j) = v * ip(j);
         }
       // Schur complement D_k − C_k·C_kᵀ, lower triangle (the factorisation reads only that)
+      #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i)
+        #pragma GCC unroll 5
         for (int j = 0; j <= i; ++j) {
           double v = 0.0;
+          #pragma GCC unroll 5
           for (int m = 0; m < kN; ++m) v += c(i, m) * c(j, m);
           s(i, j) -= v;
         }
@@ -93,8 +108,10 @@ void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b,
     if (k > 0) {
       const StageMat& c = f.c[k];
       const StageVec& y = x[k - 1];
+      #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i) {
         double v = 0.0;
+        #pragma GCC unroll 5
         for (int m = 0; m < kN; ++m) v += c(i, m) * y(m);
         r(i) -= v;
       }
@@ -108,8 +125,10 @@ void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b,
     if (k + 1 < n) {
       const StageMat& c = f.c[k + 1];
       const StageVec& xn = x[k + 1];
+      #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i) {
         double v = 0.0;
+        #pragma GCC unroll 5
         for (int m = 0; m < kN; ++m) v += c(m, i) * xn(m);
         r(i) -= v;
       }
