@@ -58,11 +58,14 @@ inline void upper_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
   }
 }
 
-}  // namespace
-
-bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, double damping,
-                              BlockTridiagonalFactor& f) {
+// The sub-diagonal blocks E_k of a branch's Newton matrix are upper triangular (lagrangian.cpp:
+// C_acc couples v and ω with themselves, H_kin stage k's rows with stage k−1's state columns at or
+// after them), and then so is every C_k = E_k·L_{k−1}^{−T} (row i of C_k solves a lower
+// triangular system whose right side is zero before column i). kUpper skips those zeros.
+template <bool kUpper>
+bool factor(const StageMat* d, const StageMat* e, int n, double damping, BlockTridiagonalFactor& f) {
   f.n = 0;
+  f.upper_c = kUpper;
   for (int k = 0; k < n; ++k) {
     StageMat s = d[k];
     #pragma GCC unroll 5
@@ -74,14 +77,18 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
       StageMat& c = f.c[k];
       const StageMat& ek = e[k];
       #pragma GCC unroll 5
-      for (int i = 0; i < kN; ++i)
+      for (int i = 0; i < kN; ++i) {
+        const int lo = kUpper ? i : 0;  // C_k(i, j < i) = 0 when E_k is upper triangular
         #pragma GCC unroll 5
-        for (int j = 0; j < kN; ++j) {
+        for (int j = 0; j < lo; ++j) c(i, j) = 0.0;
+        #pragma GCC unroll 5
+        for (int j = lo; j < kN; ++j) {
           double v = ek(i, j);
           #pragma GCC unroll 5
-          for (int m = 0; m < j; ++m) v -= c(i, m) * lp(j, m);
+          for (int m = lo; m < j; ++m) v -= c(i, m) * lp(j, m);
           c(i, j) = v * ip(j);
         }
+      }
       // Schur complement D_k − C_k·C_kᵀ, lower triangle (the factorisation reads only that)
       #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i)
@@ -89,7 +96,7 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
         for (int j = 0; j <= i; ++j) {
           double v = 0.0;
           #pragma GCC unroll 5
-          for (int m = 0; m < kN; ++m) v += c(i, m) * c(j, m);
+          for (int m = kUpper ? i : 0; m < kN; ++m) v += c(i, m) * c(j, m);
           s(i, j) -= v;
         }
     }
@@ -100,7 +107,8 @@ bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, doubl
   return true;
 }
 
-void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
+template <bool kUpper>
+void solve(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
   const int n = f.n;
   // Forward: L_k·y_k = b_k − C_k·y_{k−1}
   for (int k = 0; k < n; ++k) {
@@ -112,7 +120,7 @@ void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b,
       for (int i = 0; i < kN; ++i) {
         double v = 0.0;
         #pragma GCC unroll 5
-        for (int m = 0; m < kN; ++m) v += c(i, m) * y(m);
+        for (int m = kUpper ? i : 0; m < kN; ++m) v += c(i, m) * y(m);
         r(i) -= v;
       }
     }
@@ -129,13 +137,35 @@ void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b,
       for (int i = 0; i < kN; ++i) {
         double v = 0.0;
         #pragma GCC unroll 5
-        for (int m = 0; m < kN; ++m) v += c(m, i) * xn(m);
+        for (int m = 0; m < (kUpper ? i + 1 : kN); ++m) v += c(m, i) * xn(m);
         r(i) -= v;
       }
     }
     upper_solve(f.l[k], f.inv_diag[k], r);
     x[k] = r;
   }
+}
+
+bool strictly_lower_zero(const StageMat* e, int n) {
+  for (int k = 1; k < n; ++k)
+    for (int j = 0; j < kN; ++j)
+      for (int i = j + 1; i < kN; ++i)
+        if (e[k](i, j) != 0.0) return false;
+  return true;
+}
+
+}  // namespace
+
+bool factor_block_tridiagonal(const StageMat* d, const StageMat* e, int n, double damping,
+                              BlockTridiagonalFactor& f) {
+  return strictly_lower_zero(e, n) ? factor<true>(d, e, n, damping, f) : factor<false>(d, e, n, damping, f);
+}
+
+void solve_block_tridiagonal(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
+  if (f.upper_c)
+    solve<true>(f, b, x);
+  else
+    solve<false>(f, b, x);
 }
 
 }  // namespace occnav::solver

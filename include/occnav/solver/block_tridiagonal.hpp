@@ -9,7 +9,8 @@
 //       ⎢      E_2  D_2   ⋱     ⎥            ⎢      C_2  L_2     ⎥
 //       ⎣            ⋱    D_N−1 ⎦            ⎣            ⋱   ⋱  ⎦
 //
-// E_k is the block of row-stage k and column-stage k−1 (E_0 is unused).
+// E_k is the block of row-stage k and column-stage k−1 (E_0 is unused). When every E_k is upper
+// triangular (a branch's Newton matrix always is) the factorisation skips the zeros this implies.
 #pragma once
 
 #include "occnav/solver/problem.hpp"
@@ -22,6 +23,7 @@ struct BlockTridiagonalFactor {
   std::array<StageMat, kMaxHorizon> c{};  // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
   std::array<StageVec, kMaxHorizon> inv_diag{};  // 1 / L_k(i, i)
   int n = 0;                              // number of block rows of the last factorisation
+  bool upper_c = false;                   // every C_k upper triangular (the solves skip its zeros)
 };
 
 // Factors H + damping·I (blocks d[0..n), e[1..n)). Returns false, leaving `f` unusable, when a

@@ -44,6 +44,7 @@ TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
     const double damping = 0.25;
     BlockTridiagonalFactor f;
     ASSERT_TRUE(factor_block_tridiagonal(d.data(), e.data(), n, damping, f));
+    EXPECT_EQ(f.upper_c, n == 1) << "dense sub-diagonal blocks: the general path";
     solve_block_tridiagonal(f, b.data(), x.data());
 
     Eigen::VectorXd rhs(5 * n);
@@ -54,6 +55,38 @@ TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
     for (int k = 0; k < n; ++k) err = std::max(err, (x[k] - ref.segment<5>(5 * k)).cwiseAbs().maxCoeff());
     EXPECT_LT(err, 1e-9 * std::max(1.0, ref.cwiseAbs().maxCoeff())) << "n = " << n;
   }
+}
+
+// Upper-triangular sub-diagonal blocks (the shape of a branch's Newton matrix): the factorisation
+// takes its shortcut (upper_c) and still equals the dense solve.
+TEST(BlockTridiagonal, UpperTriangularSubDiagonalMatchesDenseSolve) {
+  std::mt19937 rng(13);
+  std::normal_distribution<double> nd;
+  const int n = 24;
+  std::array<StageMat, kMaxHorizon> d, e;
+  std::array<StageVec, kMaxHorizon> b, x;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+  for (int k = 0; k < n; ++k) {
+    const StageMat g = StageMat::NullaryExpr([&](Eigen::Index, Eigen::Index) { return nd(rng); });
+    d[k] = g * g.transpose() + 12.0 * StageMat::Identity();  // dominant: H is SPD
+    e[k] = StageMat::NullaryExpr([&](Eigen::Index, Eigen::Index) { return nd(rng); }).triangularView<Eigen::Upper>();
+    b[k] = StageVec::NullaryExpr([&](Eigen::Index) { return nd(rng); });
+    H.block<5, 5>(5 * k, 5 * k) = d[k];
+    if (k > 0) {
+      H.block<5, 5>(5 * k, 5 * (k - 1)) = e[k];
+      H.block<5, 5>(5 * (k - 1), 5 * k) = e[k].transpose();
+    }
+  }
+  BlockTridiagonalFactor f;
+  ASSERT_TRUE(factor_block_tridiagonal(d.data(), e.data(), n, 0.0, f));
+  EXPECT_TRUE(f.upper_c);
+  solve_block_tridiagonal(f, b.data(), x.data());
+  Eigen::VectorXd rhs(5 * n);
+  for (int k = 0; k < n; ++k) rhs.segment<5>(5 * k) = b[k];
+  const Eigen::VectorXd ref = H.ldlt().solve(rhs);
+  double err = 0.0;
+  for (int k = 0; k < n; ++k) err = std::max(err, (x[k] - ref.segment<5>(5 * k)).cwiseAbs().maxCoeff());
+  EXPECT_LT(err, 1e-10 * std::max(1.0, ref.cwiseAbs().maxCoeff()));
 }
 
 TEST(BlockTridiagonal, ReportsIndefiniteMatrix) {
