@@ -79,6 +79,9 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     }
   }
   double L = 0.0;
+  // cos/sin of θ(k), carried from stage to stage: stage k computes those of θ(k+1) once, for its
+  // own circles and for H_kin of stage k+1 (one cos/sin per stage).
+  double cos_k = std::cos(p.s0(2)), sin_k = std::sin(p.s0(2));
   for (int k = 0; k < n; ++k) {
     const StageVec& xk = x[k];
     const bool has_prev = k > 0;
@@ -114,7 +117,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     // products with m = λ_kin + 2ρ_kin·h and the Gauss-Newton blocks 2ρ_kin·JᵀJ are written out
     // entry by entry (the generic 5×5 products were a third of a plan()).
     {
-      const double cth = std::cos(s_k(2)), sth = std::sin(s_k(2));
+      const double cth = cos_k, sth = sin_k;
       const double v = xk(kIv), vdt = v * dt;
       const State h(xk(kIpx) - s_k(0) - vdt * cth, xk(kIpy) - s_k(1) - vdt * sth, xk(kItheta) - s_k(2) - xk(kIw) * dt);
       const State& lk = du.kin[k];
@@ -181,8 +184,12 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     // of the robot's axis segment (problem.hpp)
     {
       const Eigen::Vector2d pk = xk.segment<2>(kIpx);
-      const double cth = has_offsets ? std::cos(xk(kItheta)) : 1.0;
-      const double sth = has_offsets ? std::sin(xk(kItheta)) : 0.0;
+      if (has_offsets || k + 1 < n) {
+        cos_k = std::cos(xk(kItheta));  // θ(k+1)
+        sin_k = std::sin(xk(kItheta));
+      }
+      const double cth = has_offsets ? cos_k : 1.0;
+      const double sth = has_offsets ? sin_k : 0.0;
       for (int j = 0; j < br.n_circles(); ++j) {
         const MovingCircle& ci = br.circles[j];
         const double lam = du.circle[k][j];
