@@ -32,7 +32,8 @@
 //      (2, 2), the original's primal/dual/stall stopping rule, inner augmented Lagrangian by damped
 //      Gauss-Newton (LM damping from 1, max step 0.2, tolerance 1e-2) — with the branch
 //      probabilities as consensus weights (z = Σ b_i x_i on the trunk) and trunk = n_consensus;
-//      warm start by shifting the previous solution round(control period / dt) steps.
+//      warm start by shifting the previous solution one control period (control period / dt
+//      stages, interpolated between stages when fractional).
 //   6. Executed control: the trunk's first input, Σ_b P(b)·u_b(0). On failure the car brakes at
 //      its maximum deceleration (as the original does). Failure under failure_rule = original
 //      (default, as ControlTrees/icra2021): a non-finite solution or u(0) outside the speed bounds
