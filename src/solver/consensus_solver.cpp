@@ -252,8 +252,8 @@ void branch_iteration(const ProblemSpec& p, int z, BranchWork& b, const Consensu
       }
     }
     // ALM multiplier updates
-    update_constraint_duals(p, z, b.x.data(), b.duals);
-    if (round + 1 < in.max_al_rounds && in.al_tol > 0.0 && feasibility(p, z, b.x.data()).max() <= in.al_tol) break;
+    b.report.violation = update_constraint_duals(p, z, b.x.data(), b.duals);  // feasibility of b.x
+    if (round + 1 < in.max_al_rounds && in.al_tol > 0.0 && b.report.violation.max() <= in.al_tol) break;
   }
 }
 
@@ -459,7 +459,8 @@ const SolveReport& ConsensusSolver::solve(const ProblemSpec& problem) {
     rep.max_violation = 0.0;
     for (int z = 0; z < nb; ++z) {
       BranchWork& b = w.branch[z];
-      b.report.violation = feasibility(p, z, b.x.data());
+      // b.report.violation: feasibility of b.x, from the multiplier update of branch_iteration
+      // (b.x is unchanged since: the fault seam's NaN ends the iteration above).
       b.report.max_violation = b.report.violation.max();
       rep.max_grad_norm = std::max(rep.max_grad_norm, b.report.grad_norm);
       rep.max_violation = std::max(rep.max_violation, b.report.max_violation);

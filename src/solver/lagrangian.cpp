@@ -322,7 +322,8 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
   return f;
 }
 
-void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
+Feasibility update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
+  Feasibility f;  // of x, by the same operations as feasibility()
   const BranchSpec& br = p.branches[branch];
   const bool has_offsets = br.any_body_segment();
   Penalties rho = p.penalties;
@@ -335,7 +336,9 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
     const Input u_before = k > 0 ? input_of(x[k - 1]) : p.u_prev;
     // eq. (constrained3): λ_kin ← λ_kin + 2ρ_kin·H_kin
-    du.kin[k] += 2.0 * rho.rho_kin * kin_residual(s_k, x[k], p.dt);
+    const State h = kin_residual(s_k, x[k], p.dt);
+    f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
+    du.kin[k] += 2.0 * rho.rho_kin * h;
     // eqs. (constrained1), (constrained2), with the max of the standard inequality update
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
     const double cth = has_offsets ? std::cos(x[k](kItheta)) : 1.0;
@@ -345,7 +348,9 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
       const double rk = ci.radius_at(k + 1, p.dt, x[k](kIv));
       const Eigen::Vector2d ck = ci.centre_at(k + 1, p.dt);
       double sigma = 0.0;
-      const double g = rk * rk - (ci.body_point(pk, cth, sth, ck, &sigma) - ck).squaredNorm();
+      const double d2 = (ci.body_point(pk, cth, sth, ck, &sigma) - ck).squaredNorm();
+      f.circle = std::max(f.circle, rk - std::sqrt(d2));
+      const double g = rk * rk - d2;
       const double r = j < br.n_obstacles ? rho.rho_obs : rho.rho_risk;
       du.circle[k][j] = std::max(0.0, du.circle[k][j] + 2.0 * r * g);
     }
@@ -353,9 +358,12 @@ void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x
     for (int i = 0; i < n_in; ++i) {
       const LinearRow r = input_row(p, i);
       const double g = r.a.dot(x[k].head<2>()) + r.a_prev * u_before(0) + r.b;
+      f.input = std::max(f.input, g);
       du.input[k](i) = std::max(0.0, du.input[k](i) + 2.0 * rho.rho_input * g);
     }
   }
+  if (!x[0].allFinite()) f.kin = std::numeric_limits<double>::infinity();
+  return f;
 }
 
 }  // namespace occnav::solver

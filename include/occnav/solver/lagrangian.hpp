@@ -78,7 +78,9 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x);
 
 // ALM multiplier updates after a minimisation, eqs. (constrained1)–(constrained3):
 //   λ_kin ← λ_kin + 2ρ_kin·H_kin;  λ_ineq ← max(0, λ_ineq + 2ρ·g)  (docs/DESIGN.md §3: with the max).
-void update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& duals);
+// Returns feasibility(p, branch, x) (the same values, computed in the same pass, so the solver
+// needs no second sweep over the constraints).
+Feasibility update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& duals);
 
 // States s(0..N) of a primal point: s(0) = p.s0, s(k+1) = state part of x_k.
 inline State state_of(const StageVec& x) { return x.tail<kNs>(); }

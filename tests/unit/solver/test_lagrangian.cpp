@@ -183,6 +183,20 @@ TEST(Lagrangian, GaussNewtonBlocksEqualTheHessianOnTheDynamics) {
   EXPECT_LT(max_err, 1e-5 * max_h) << "max |H| = " << max_h;
 }
 
+// The multiplier update reports the feasibility of its point: the same values feasibility()
+// computes (the solver reads them instead of a second pass), off the dynamics and inside circles.
+TEST(Lagrangian, MultiplierUpdateReportsTheFeasibilityOfItsPoint) {
+  for (int branch : {0, 2}) {
+    Fixture f(branch, true);
+    const Feasibility want = feasibility(f.p, branch, f.x.data());
+    ASSERT_GT(want.kin, 0.0);
+    const Feasibility got = update_constraint_duals(f.p, branch, f.x.data(), f.duals);
+    EXPECT_EQ(got.kin, want.kin);
+    EXPECT_EQ(got.circle, want.circle);
+    EXPECT_EQ(got.input, want.input);
+  }
+}
+
 // The exact unicycle roll-out of a constant input from p.s0, as stage vectors.
 std::array<StageVec, kMaxHorizon> exact_rollout(const ProblemSpec& p, const Input& u) {
   std::array<StageVec, kMaxHorizon> x;
