@@ -287,6 +287,9 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
         c.growth = rc.growth;
       }
       branch::fit_to_body(body, shared_.safety_margin, c);
+      // Identity: the occluder piece of its region, the tangent line and i of eq. (centers).
+      c.id = branch::circle_id(branch::CircleKind::kRisk, rc.obstacle_id,
+                               (static_cast<std::int64_t>(regions_[rc.region].piece) << 12) | (rc.line << 11) | (rc.index & 0x7FF));
       added = b.add_risk(c);
     }
     if (!added.ok()) return added;

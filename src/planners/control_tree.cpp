@@ -328,6 +328,7 @@ solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, con
       mc.c0 = Eigen::Vector2d(c.c.x, c.c.y);
       mc.r = c.r;
       branch::fit_to_body(body, shared_.safety_margin, mc);
+      mc.id = branch::circle_id(branch::CircleKind::kHypothesis, active_[i], 0);
       if (!(added = spec.add_obstacle(mc)).ok()) return added;
     }
   }

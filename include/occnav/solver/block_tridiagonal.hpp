@@ -1,13 +1,16 @@
 // Symmetric positive-definite block-tridiagonal systems with 5×5 blocks: the Newton matrix of one
 // branch in stage ordering (problem.hpp). Block Cholesky factorisation H = L·Lᵀ with L block lower
-// bidiagonal, O(N) work, fixed-size Eigen blocks, no heap.
+// bidiagonal, O(N) work, no heap. The 5×5 kernels (Cholesky of a pivot block, C_k, the Schur
+// complement, the triangular solves) are written out with fixed trip counts and use the stored
+// reciprocals of L_k's diagonal, so no division is on the dependent path of a solve.
 //
 //       ⎡ D_0  E_1ᵀ             ⎤            ⎡ L_0               ⎤
 //   H = ⎢ E_1  D_1  E_2ᵀ        ⎥ ,     L =  ⎢ C_1  L_1          ⎥
 //       ⎢      E_2  D_2   ⋱     ⎥            ⎢      C_2  L_2     ⎥
 //       ⎣            ⋱    D_N−1 ⎦            ⎣            ⋱   ⋱  ⎦
 //
-// E_k is the block of row-stage k and column-stage k−1 (E_0 is unused).
+// E_k is the block of row-stage k and column-stage k−1 (E_0 is unused). When every E_k is upper
+// triangular (a branch's Newton matrix always is) the factorisation skips the zeros this implies.
 #pragma once
 
 #include "occnav/solver/problem.hpp"
@@ -18,7 +21,9 @@ namespace occnav::solver {
 struct BlockTridiagonalFactor {
   std::array<StageMat, kMaxHorizon> l{};  // lower-triangular diagonal factors L_k
   std::array<StageMat, kMaxHorizon> c{};  // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
+  std::array<StageVec, kMaxHorizon> inv_diag{};  // 1 / L_k(i, i)
   int n = 0;                              // number of block rows of the last factorisation
+  bool upper_c = false;                   // every C_k upper triangular (the solves skip its zeros)
 };
 
 // Factors H + damping·I (blocks d[0..n), e[1..n)). Returns false, leaving `f` unusable, when a
