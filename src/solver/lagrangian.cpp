@@ -68,7 +68,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   const int n_in = input_rows(p);
   std::array<LinearRow, kNumInputLimits> rows;
   for (int i = 0; i < n_in; ++i) rows[i] = input_row(p, i);
-  const bool has_offsets = br.any_body_segment();  // cos/sin θ needed per stage
+  const bool has_segments = br.any_body_segment();  // cos/sin θ needed per stage
   if constexpr (kDerivs) {
     for (int k = 0; k < n; ++k) {
       grad[k].setZero();
@@ -184,12 +184,12 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     // of the robot's axis segment (problem.hpp)
     {
       const Eigen::Vector2d pk = xk.segment<2>(kIpx);
-      if (has_offsets || k + 1 < n) {
+      if (has_segments || k + 1 < n) {
         cos_k = std::cos(xk(kItheta));  // θ(k+1)
         sin_k = std::sin(xk(kItheta));
       }
-      const double cth = has_offsets ? cos_k : 1.0;
-      const double sth = has_offsets ? sin_k : 0.0;
+      const double cth = has_segments ? cos_k : 1.0;
+      const double sth = has_segments ? sin_k : 0.0;
       for (int j = 0; j < br.n_circles(); ++j) {
         const MovingCircle& ci = br.circles[j];
         const double lam = du.circle[k][j];
@@ -296,7 +296,7 @@ double gradient(const ProblemSpec& p, int branch, const StageVec* x, const Branc
 Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
   Feasibility f;
   const BranchSpec& br = p.branches[branch];
-  const bool has_offsets = br.any_body_segment();
+  const bool has_segments = br.any_body_segment();
   const int n_in = input_rows(p);
   for (int k = 0; k < p.horizon; ++k) {
     const State s_k = k > 0 ? state_of(x[k - 1]) : p.s0;
@@ -304,8 +304,8 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
     const State h = kin_residual(s_k, x[k], p.dt);
     f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
-    const double cth = has_offsets ? std::cos(x[k](kItheta)) : 1.0;
-    const double sth = has_offsets ? std::sin(x[k](kItheta)) : 0.0;
+    const double cth = has_segments ? std::cos(x[k](kItheta)) : 1.0;
+    const double sth = has_segments ? std::sin(x[k](kItheta)) : 0.0;
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
       const Eigen::Vector2d ck = ci.centre_at(k + 1, p.dt);
@@ -325,7 +325,7 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
 Feasibility update_constraint_duals(const ProblemSpec& p, int branch, const StageVec* x, BranchDuals& du) {
   Feasibility f;  // of x, by the same operations as feasibility()
   const BranchSpec& br = p.branches[branch];
-  const bool has_offsets = br.any_body_segment();
+  const bool has_segments = br.any_body_segment();
   Penalties rho = p.penalties;
   rho.rho_kin *= du.penalty_scale;
   rho.rho_obs *= du.penalty_scale;
@@ -341,8 +341,8 @@ Feasibility update_constraint_duals(const ProblemSpec& p, int branch, const Stag
     du.kin[k] += 2.0 * rho.rho_kin * h;
     // eqs. (constrained1), (constrained2), with the max of the standard inequality update
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
-    const double cth = has_offsets ? std::cos(x[k](kItheta)) : 1.0;
-    const double sth = has_offsets ? std::sin(x[k](kItheta)) : 0.0;
+    const double cth = has_segments ? std::cos(x[k](kItheta)) : 1.0;
+    const double sth = has_segments ? std::sin(x[k](kItheta)) : 0.0;
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
       const double rk = ci.radius_at(k + 1, p.dt, x[k](kIv));

@@ -27,8 +27,6 @@ struct BodyShape {
   double half_length = 0.0;  // half-length of the axis segment, m (0: a circle)
   double radius = 0.0;       // radius swept along it, m
 
-  // Farthest reach from the robot's centre, m.
-  double reach() const { return half_length + radius; }
   // Distance from point `c` to the shape of a robot at `pose`, m (negative inside; the distance
   // to the axis segment less the radius).
   double distance(const Pose& pose, const Vec2& c) const;

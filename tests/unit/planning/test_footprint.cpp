@@ -25,7 +25,10 @@ TEST(Footprint, ShapesByHand) {
   const BodyShape capsule = body_shape(robot(4.5, 1.6), FootprintModel::kCapsule);
   EXPECT_EQ(capsule.half_length, 2.25);
   EXPECT_EQ(capsule.radius, 0.8);
-  EXPECT_EQ(capsule.reach(), 3.05);
+  // It reaches L/2 + W/2 = 3.05 m ahead of the centre and W/2 = 0.8 m to the side.
+  const Pose origin{{0.0, 0.0}, 0.0};
+  EXPECT_NEAR(capsule.distance(origin, {3.05, 0.0}), 0.0, 1e-12);
+  EXPECT_NEAR(capsule.distance(origin, {-1.0, 0.8}), 0.0, 1e-12);
   // A robot as wide as long (or wider) keeps its bounding circle.
   EXPECT_EQ(body_shape(robot(1.0, 1.0), FootprintModel::kCapsule).half_length, 0.0);
   EXPECT_NEAR(body_shape(robot(0.5, 1.0), FootprintModel::kCapsule).radius, 0.5 * std::hypot(0.5, 1.0), 1e-15);
