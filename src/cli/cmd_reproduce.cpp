@@ -92,8 +92,19 @@ void write_paper_figures(const std::string& out_dir) {
   write_file_atomic(report_path, report.str());
 }
 
+// Removes steps.json from each kept notable episode's folder (its replay page and replay-data.js,
+// result.json, trace.csv and scenario.yaml stay; the episode is deterministic, so `occnav run
+// scenario.yaml --planner P --seed S` writes the same steps again).
+void drop_notable_steps(const std::vector<NotableEpisode>& notable) {
+  for (const NotableEpisode& n : notable) {
+    const std::filesystem::path dir(n.dir);
+    std::error_code ec;
+    if (std::filesystem::exists(dir / "replay-data.js", ec)) std::filesystem::remove(dir / "steps.json", ec);
+  }
+}
+
 struct ReproduceArgs {
-  bool quick = false, force = false, resume = false, quiet = false;
+  bool quick = false, force = false, resume = false, quiet = false, keep_steps = false;
   std::uint64_t scenes = 0;
   std::string out = "results", suites;
   int jobs = 0;
@@ -114,6 +125,8 @@ Command make_reproduce_command() {
             sub->add_flag("--force", a->force, "Write into a non-empty folder not made by reproduce");
             sub->add_flag("--resume", a->resume, "Keep finished episodes of an earlier run");
             sub->add_flag("--quiet,-q", a->quiet, "No progress output");
+            sub->add_flag("--keep-steps", a->keep_steps,
+                          "Keep each notable episode's steps.json after its replay page is written (about 2-7 MB each)");
             return [a] {
               ReproduceOptions o;
               o.quick = a->quick;
@@ -132,6 +145,9 @@ Command make_reproduce_command() {
                 std::cerr << "reproduce: figures skipped: " << e.what() << "\n";
               }
               std::cerr << "reproduce: " << write_report(o.out_dir) << "\n";
+              // The notable episodes' replays now carry their data (replay-data.js); their steps.json
+              // (the bulk of the folder) is dropped unless asked for: `occnav run` re-creates it.
+              if (!a->keep_steps) drop_notable_steps(r.notable);
               // The tables last, so a run ends with them on the terminal.
               std::cerr.flush();
               std::cout << "\n" << r.summary_text;

@@ -113,10 +113,16 @@ std::string write_report(const std::string& dir_text) {
       n.reasons = note.value("reasons", std::vector<std::string>{});
       n.metrics_match = note.value("metrics_match", false);
       n.dir = "episodes/" + f.filename().string();
-      // The viewer once in DIR (replay.js, report.css), each episode's data beside its page.
-      const ReplayEpisode e = load_replay_episode(f.string());
-      write_file_atomic((f / "replay-data.js").string(), replay_data_script(e));
-      write_file_atomic((f / "replay.html").string(), replay_page_linked(e, "../../"));
+      // The viewer once in DIR (replay.js, report.css), each episode's data beside its page. A
+      // folder whose steps.json was dropped after its replay was written (`occnav reproduce`
+      // without --keep-steps) keeps the replay it has.
+      const bool replay_only = !fs::exists(f / "steps.json", ec) && fs::exists(f / "replay-data.js", ec) &&
+                               fs::exists(f / "replay.html", ec);
+      if (!replay_only) {
+        const ReplayEpisode e = load_replay_episode(f.string());
+        write_file_atomic((f / "replay-data.js").string(), replay_data_script(e));
+        write_file_atomic((f / "replay.html").string(), replay_page_linked(e, "../../"));
+      }
       in.notable.push_back(std::move(n));
     }
   }

@@ -82,6 +82,37 @@ TEST_F(SweepNotable, KeepsNotableEpisodesAndTheReportLinksThem) {
   EXPECT_TRUE(fs::exists(dir_ / "out" / "report.css"));
 }
 
+// A folder whose steps.json was dropped after its replay was written (as `occnav reproduce` does
+// without --keep-steps) keeps its replay page and data, byte for byte, and stays linked; a folder
+// with neither steps nor a replay is still refused.
+TEST_F(SweepNotable, AReportKeepsTheReplayOfAFolderWithoutSteps) {
+  ASSERT_EQ(run({"sweep", suite().string(), "--out", "out", "--quiet", "--jobs", "1"}).code(), 0);
+  ASSERT_EQ(run({"report", (dir_ / "out").string()}).code(), 0);
+  const fs::path episodes = dir_ / "out" / "episodes";
+  std::vector<fs::path> folders;
+  for (const auto& e : fs::directory_iterator(episodes)) folders.push_back(e.path());
+  ASSERT_FALSE(folders.empty());
+  std::vector<std::string> pages, data;
+  for (const fs::path& f : folders) {
+    ASSERT_TRUE(fs::remove(f / "steps.json"));
+    pages.push_back(slurp(f / "replay.html"));
+    data.push_back(slurp(f / "replay-data.js"));
+    EXPECT_GT(data.back().size(), 1000u);
+  }
+  const auto again = run({"report", (dir_ / "out").string()});
+  ASSERT_EQ(again.code(), 0) << again.text;
+  const std::string html = slurp(dir_ / "out" / "report.html");
+  for (std::size_t i = 0; i < folders.size(); ++i) {
+    EXPECT_EQ(slurp(folders[i] / "replay.html"), pages[i]);
+    EXPECT_EQ(slurp(folders[i] / "replay-data.js"), data[i]);
+    EXPECT_NE(html.find("episodes/" + folders[i].filename().string() + "/replay.html"), std::string::npos);
+  }
+  fs::remove(folders[0] / "replay-data.js");
+  const auto refused = run({"report", (dir_ / "out").string()});
+  EXPECT_EQ(refused.code(), 2) << refused.text;
+  EXPECT_NE(refused.text.find("steps.json"), std::string::npos) << refused.text;
+}
+
 TEST_F(SweepNotable, NotableZeroKeepsNone) {
   const auto s = run({"sweep", suite().string(), "--out", "out", "--quiet", "--jobs", "1", "--notable", "0"});
   ASSERT_EQ(s.code(), 0) << s.text;

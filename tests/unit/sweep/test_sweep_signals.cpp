@@ -102,12 +102,21 @@ TEST(SweepSignals, ASweepRefusesADatabaseOfAnotherProgram) {
   EXPECT_THROW(ResultsDb::open_existing(db_path), InputError);
 }
 
-// Long cmpc episodes: a 400 m corridor with a 400 s time limit takes far longer than the
-// moments the test waits.
+// Long cmpc episodes whose length does not hang on the planner's speed: at v_ref 0.1 m/s the robot
+// covers 300 of a 400 m route in its 3000 s time limit, 30000 control steps of a 48-step horizon
+// and 3·10⁵ physics steps at 1000 Hz (about 6 s of wall time in Release, measured), far longer than
+// the moments the test waits. (A 400 m corridor at the default v_ref once took 0.3 s, and an
+// episode was stored before the signal came.)
 std::string long_suite(const test::TempDir& dir) {
+  const std::string scene =
+      "robot: {v_ref: 0.1, start: {x: 0, y: 0}, goal: {x: 400, y: 0}}\n"
+      "obstacles:\n  - {name: a, center: [40, 3]}\n  - {name: b, center: [80, -3]}\n"
+      "sim: {time_limit: 3000, physics_rate: 1000}\n";
+  dir.write("slow-1.yaml", "name: slow-1\n" + scene);
+  dir.write("slow-2.yaml", "name: slow-2\n" + scene);
   return dir.write("long.yaml",
-                   "name: long\nplanners: [cmpc]\nscenarios:\n  - generate: {family: corridor, count: 2, first_seed: 1, "
-                   "params: {length: 400, width: 7, density: 0.05, movers: 1, time_limit: 400}}\nseeds: [1]\n");
+                   "name: long\nplanners: [cmpc]\nscenarios: [slow-1.yaml, slow-2.yaml]\nseeds: [1]\n"
+                   "planner_params: {cmpc: {horizon_steps: 48}}\n");
 }
 
 TEST(SweepSignals, SigintStopsInFlightEpisodesAtOnceAndASecondSignalEndsTheProcess) {
