@@ -69,13 +69,13 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"occluded_regions", K::kInteger, 2.0, "", 0, 8, {}, "nearest occluded regions used (paper: 2)"},
       {"risk_circles_per_line", K::kInteger, 2.0, "", 1, 8, {}, "N_risk, circles per tangent line (paper: 2)"},
       {"risk_spacing", K::kNumber, 0.0, "m", 0.0, 100.0, {}, "d_risk between consecutive centres; 0: the occluder's radius"},
-      {"risk_model", K::kChoice, std::string("reachable"), "", 0, 0, {"reaction", "reachable", "braking", "paper"},
+      {"risk_model", K::kChoice, std::string("braking"), "", 0, 0, {"reaction", "reachable", "braking", "paper"},
        "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); reaction: the same, "
        "growing at most for T_r = control period + v_ref/max_decel (passive safety under replanning); paper: eq. "
        "(risk_radius) at every step; braking: r_obs + v_obs,max·T plus speed terms, passable slowly (risk_regions.hpp)"},
-      {"risk_hiding_room", K::kBool, 0.0, "", 0, 1, {},
+      {"risk_hiding_room", K::kBool, 1.0, "", 0, 1, {},
        "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
-       "room are skipped (default false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
+       "room are skipped (false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
       {"risk_hidden_size", K::kNumber, -1.0, "m", -1.0, 100.0, {},
        "edge of the smallest hidden obstacle guarded against by the hiding room; -1: as large as the occluder"},
       {"risk_v_floor", K::kNumber, -1.0, "m/s", -1.0, 20.0, {},
@@ -96,8 +96,8 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"risk_sigma", K::kNumber, 1e-4, "m/s", 0.0, 1.0, {}, "regulariser sigma of eq. (risk_radius) (paper: 1e-4)"},
       {"reverse_distance", K::kNumber, 1.5, "m", 0.0, 20.0, {},
        "when min_speed < 0: distance backed out of a dead end (no free forward arc) after failed or held solves (0: never reverse)"},
-      {"remember_obstacles", K::kBool, 0.0, "", 0, 1, {},
-       "remember static obstacles seen in the last memory_time seconds while out of view (default false: the paper's visible-only input; README, Robustness)"},
+      {"remember_obstacles", K::kBool, 1.0, "", 0, 1, {},
+       "remember static obstacles seen in the last memory_time seconds while out of view (false: the paper's visible-only input; README, Robustness)"},
       {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
   });
   append(branch::scope_params());  // safety distances and scope

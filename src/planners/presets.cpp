@@ -7,7 +7,7 @@ const std::vector<PlannerPreset>& planner_presets() {
   static const std::vector<PlannerPreset> presets = {
       {"paper-literal",
        "every solver value and rule as printed in the paper (penalties 1, fixed rho_cons, its stopping rule only, "
-       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle)",
+       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle, visible obstacles only)",
        {"mpc-best", "mpc-worst", "cmpc0", "cmpc"},
        {
            {"rho_kin", "1"},
@@ -21,6 +21,7 @@ const std::vector<PlannerPreset>& planner_presets() {
            {"feasibility_tol", "1000000"},
            {"risk_model", "paper"},
            {"risk_hiding_room", "false"},
+           {"remember_obstacles", "false"},
            {"recovery_iterations", "0"},
            {"recovery_rollout", "false"},
            {"footprint", "circle"},

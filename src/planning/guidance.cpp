@@ -229,11 +229,12 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   inflated_.clear();
   contains_start_.clear();
   // Each obstacle as the circles of its cover (obstacle_cover: a square block is its bounding
-  // circle, an elongated box or wall a row of small circles, another shape its parts' covers), the
-  // circles the solver's obstacle constraints use.
+  // circle, an elongated box or wall a row of small circles, another shape its parts' covers; the
+  // circles the solver's obstacle constraints use; a building split into a grid with all its
+  // cells, not only the ring the solver needs, so that a point inside it is not free).
   thread_local std::vector<Circle> cover;
   for (const VisibleObstacle& o : obs.obstacles) {
-    obstacle_cover(o, cover);
+    obstacle_cover(o, cover, CoverFill::kFull);
     for (const Circle& piece : cover) {
       const Circle c{piece.c, piece.r + inflate_};
       inflated_.push_back(c);

@@ -58,7 +58,7 @@ OccludedRegion make_occluded_region(const Pose& robot, const Circle& occluder, i
   return reg;
 }
 
-void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out) {
+void box_pieces(const OrientedBox& box, double bound_r, std::vector<Circle>& out) {
   out.clear();
   const Vec2 h = box.half();
   const double long_half = std::max(h.x, h.y), short_half = std::min(h.x, h.y);
@@ -75,15 +75,46 @@ void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out)
   for (int i = 0; i < n; ++i) out.push_back({box.c + axis * (-long_half + (2 * i + 1) * piece_half), r});
 }
 
-void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out) {
+void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out, CoverFill fill) {
+  box_pieces(box, bound_r, out);
+  const Vec2 h = box.half();
+  if (!(h.x > 0.0 && h.y > 0.0)) return;
+  // How far the pieces reach past the faces: a piece circle of half-lengths (a, b) reaches
+  // r − min(a, b); the single bounding circle of a square reaches bound_r − its half-size.
+  const double long_half = std::max(h.x, h.y), short_half = std::min(h.x, h.y);
+  const double piece_half = long_half / static_cast<double>(out.size());
+  const double reach = out.size() == 1 ? bound_r - short_half : out.front().r - std::min(piece_half, short_half);
+  if (reach <= kCoverReach) return;
+  // The grid: cells as square as the reach allows, split further while a corner circle reaches too far.
+  const double c = kCoverReach / (std::sqrt(2.0) - 1.0);
+  int nx = std::max(1, static_cast<int>(std::ceil(h.x / c - 1e-9)));
+  int ny = std::max(1, static_cast<int>(std::ceil(h.y / c - 1e-9)));
+  while (nx * ny < kCoverMaxCells) {
+    const double cx = h.x / nx, cy = h.y / ny;
+    if (std::hypot(cx, cy) - std::min(cx, cy) <= kCoverReach) break;
+    if (cx >= cy) ++nx;
+    else ++ny;
+  }
+  const double cx = h.x / nx, cy = h.y / ny, r = std::hypot(cx, cy);
+  const Vec2 ax{std::cos(box.yaw), std::sin(box.yaw)}, ay{-ax.y, ax.x};
+  out.clear();
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const bool boundary = i == 0 || j == 0 || i == nx - 1 || j == ny - 1;
+      if (fill == CoverFill::kRing && !boundary) continue;
+      out.push_back({box.c + ax * (-h.x + (2 * i + 1) * cx) + ay * (-h.y + (2 * j + 1) * cy), r});
+    }
+}
+
+void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out, CoverFill fill) {
   if (o.parts.empty()) {
-    box_cover(o.box, o.bound.r, out);
+    box_cover(o.box, o.bound.r, out, fill);
     return;
   }
   out.clear();
   thread_local std::vector<Circle> piece;
   for (const ObstaclePart& p : o.parts) {
-    box_cover(p.box, p.bound_r, piece);
+    box_cover(p.box, p.bound_r, piece, fill);
     out.insert(out.end(), piece.begin(), piece.end());
   }
 }
@@ -117,7 +148,7 @@ void select_occluded_regions(const Observation& obs, int max_regions, std::vecto
   std::vector<Circle> cover;
   // One box (the obstacle's, or one part of another shape) and the circle that bounds it.
   const auto add_regions = [&](int k, int id, int part, const OrientedBox& box, const Circle& bound) {
-    box_cover(box, bound.r, cover);
+    box_pieces(box, bound.r, cover);
     // A square: its bounding circle (the paper). An elongated box: the two end pieces, each with
     // the lines that are edges of the whole box's shadow.
     const int n = static_cast<int>(cover.size());

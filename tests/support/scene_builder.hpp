@@ -37,14 +37,19 @@ inline ObstacleSpec block_spec(const std::string& name, Vec2 c, std::optional<La
   return o;
 }
 
-// The same block as a planner sees it: id, box, bounding circle and velocity.
-inline VisibleObstacle visible_block(int id, Vec2 c, Vec2 velocity = {}) {
+// A box as a planner sees it: id, box, bounding circle and velocity.
+inline VisibleObstacle visible_box(int id, const OrientedBox& box, Vec2 velocity = {}) {
   VisibleObstacle o;
   o.id = id;
-  o.box = {c, {1.5, 1.5}, 0.0};
+  o.box = box;
   o.bound = o.box.bounding_circle();
   o.velocity = velocity;
   return o;
+}
+
+// The paper's 1.5 m block as a planner sees it.
+inline VisibleObstacle visible_block(int id, Vec2 c, Vec2 velocity = {}) {
+  return visible_box(id, OrientedBox{c, {1.5, 1.5}, 0.0}, velocity);
 }
 
 // What the robot on `s` observes at control step `step` (t = 0.1 s per step) at `pose`, driving

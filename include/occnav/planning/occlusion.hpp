@@ -100,17 +100,42 @@ struct OccludedRegion {
   double world_angle(int j) const { return wrap_angle(robot_heading + lines.angle[j]); }
 };
 
-// Circles whose union contains `box`: one circle of radius `bound_r` (the bounding circle) when
-// the box is at most as long as it is wide (a square, as the paper's blocks); otherwise
-// n = ⌈long half-extent / short half-extent⌉ equal pieces along the long axis, each covered by
-// the circle through its corners (radius hypot(long/n, short) ≤ √2·short half-extent), so a
-// 30 m × 0.5 m wall becomes 60 circles of 0.35 m instead of one of 15 m. Ordered along the long
-// axis; `out` is cleared.
-void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out);
+// Circles whose union contains `box`, along its long axis: one circle of radius `bound_r` (the
+// bounding circle) when the box is at most as long as it is wide (a square, as the paper's
+// blocks); otherwise n = ⌈long half-extent / short half-extent⌉ equal pieces along the long
+// axis, each covered by the circle through its corners (radius hypot(long/n, short) ≤ √2·short
+// half-extent), so a 30 m × 0.5 m wall becomes 60 circles of 0.35 m instead of one of 15 m.
+// Ordered along the long axis; `out` is cleared. The occluded regions use these pieces (their
+// two end pieces bound the box's shadow).
+void box_pieces(const OrientedBox& box, double bound_r, std::vector<Circle>& out);
+
+// How far a cover circle may reach past the box's faces before box_cover splits the box into a
+// grid instead of the long-axis pieces, m.
+inline constexpr double kCoverReach = 0.5;
+// Most cells of a grid cover (a larger box keeps a coarser grid, reaching further out).
+inline constexpr int kCoverMaxCells = 4096;
+// Which cells of a grid cover are returned: the ring along the faces (enough to keep a path
+// that starts outside the box out of it: the solver's constraints), or every cell (a point test
+// inside the box too: the guidance's free-space test).
+enum class CoverFill { kRing, kFull };
+
+// Circles whose union contains the band along the faces of `box` (with CoverFill::kFull, the whole
+// box), each reaching at most kCoverReach past the faces when the grid is used. When the circles
+// of box_pieces reach at most kCoverReach past the faces (squares up to 2.41 m, walls, boards,
+// cars), they are the cover. Otherwise (buildings, thick slabs, large squares: two pieces of a
+// 14.5 × 11.8 m building are circles of 6.9 m reaching 3.3 m past its ends) the box is split into
+// nx × ny cells, starting from nx = ⌈hx / c⌉, ny = ⌈hy / c⌉ with c = kCoverReach / (√2 − 1) (a
+// square cell of half-size c reaches exactly kCoverReach), and the axis of the larger cell
+// half-size is split once more while the circle through a cell's corners, radius
+// r = hypot(hx/nx, hy/ny), reaches r − min(hx/nx, hy/ny) > kCoverReach past a face; each cell's
+// circle is returned, x-major from the box's (−hx, −hy) corner, only the boundary cells with
+// kRing. The ring is 2·min(hx/nx, hy/ny) thick at least, so a path sampled at steps shorter than
+// that cannot cross it.
+void box_cover(const OrientedBox& box, double bound_r, std::vector<Circle>& out, CoverFill fill = CoverFill::kRing);
 // Circles whose union contains a visible obstacle: box_cover of its box, or, for another shape,
 // box_cover of each of its parts in order (a circle part is its own single circle). `out` is
 // cleared.
-void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out);
+void obstacle_cover(const VisibleObstacle& o, std::vector<Circle>& out, CoverFill fill = CoverFill::kRing);
 
 // Builds the region for one circle seen from `robot` (whatever the selection rule says).
 // Precondition for a meaningful cone: !tangent_lines(...).robot_inside; otherwise the region is

@@ -101,7 +101,8 @@ struct RiskRegionParams {
   double braking_delay = 0.1;  // T, s (the caller sets its control period)
   double braking_decel = 4.0;  // a, m/s² (the caller sets the robot's max_decel)
   // Hiding room (ours; false = the paper's centres at the tangent points, eq. centers): see above.
-  // Off by default: measured on corridor seeds 1–20 it lowered cmpc0 from 17 to 14 goals (README).
+  // The struct's defaults are the paper's; the CMPC family's planner parameters turn the hiding
+  // room and braking regions on (risk_hiding_room, risk_model; measured in the README, Planners).
   bool hiding_room = false;
   // Inscribed radius of the smallest hidden obstacle guarded against, m; ≤ 0: the occluder's own
   // (r_obs/√2, a square as large as the occluder: the paper's hidden obstacles are its blocks).

@@ -245,3 +245,29 @@ TEST(Guidance, PointAtArcLength) {
 
 }  // namespace
 }  // namespace occnav
+
+namespace occnav {
+namespace {
+
+// A building split into a grid cover (box_cover): the solver keeps the ring of cells along its
+// faces, but the guidance takes every cell, so that its middle is not free space: the inflated
+// circles hold the building's centre and a point 2 m inside its face.
+TEST(Guidance, ABuildingsMiddleIsNotFree) {
+  Scene s;
+  s.obs.goal = {24.0, 0.0};
+  s.obs.obstacles.push_back(test::visible_box(0, OrientedBox{{12.0, 0.5}, {10.0, 10.0}, 0.0}));
+  GuidancePlanner g;
+  g.plan(s.obs, 1);
+  const auto held = [&](Vec2 p) {
+    for (const Circle& c : g.inflated())
+      if (distance(p, c.c) <= c.r) return true;
+    return false;
+  };
+  EXPECT_GE(g.inflated().size(), 16u);
+  EXPECT_TRUE(held({12.0, 0.5}));
+  EXPECT_TRUE(held({12.0, 3.5}));
+  EXPECT_FALSE(held({12.0, 8.0}));  // 2.5 m outside the face: free
+}
+
+}  // namespace
+}  // namespace occnav
