@@ -42,6 +42,9 @@ std::vector<ParamDecl> scope_params(const std::string& guidance_note) {
       {"footprint", K::kChoice, std::string("capsule"), "", 0, 0, {"capsule", "circle"},
        "the robot in the keep-out constraints: capsule (axis segment of its length swept by half its width) or "
        "circle (its bounding circle, paper)"},
+      {"plan_point", K::kChoice, std::string("rear_axle"), "", 0, 0, {"rear_axle", "centre"},
+       "the point the solver's unicycle model moves: the car's rear axle (it moves exactly so) or its footprint "
+       "centre (paper; it also slides sideways in turns, so plans cut the inside of turns)"},
       {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},
       {"guidance_samples", K::kInteger, 200.0, "", 0, 2000, {}, "visibility-PRM sample draws per step" + guidance_note},
   };
@@ -59,6 +62,7 @@ SharedOptions read_shared_options(const ParamSet& p) {
   o.obstacle_range = p.number("obstacle_range");
   o.guidance_samples = p.integer("guidance_samples");
   footprint_from_string(p.choice("footprint"), o.footprint);  // one of the declared choices
+  o.plan_rear_axle = p.choice("plan_point") == "rear_axle";
   return o;
 }
 
@@ -112,9 +116,10 @@ double approach_speed(const Observation& obs, double v_ref, double horizon_time)
   return std::min(v, v_ref);
 }
 
-void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p) {
+void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p, double plan_offset) {
   const RobotSpec& robot = *obs.robot;
-  p.s0 = solver::State(obs.pose.p.x, obs.pose.p.y, obs.pose.theta);
+  const Vec2 at = obs.pose.p - Vec2{std::cos(obs.pose.theta), std::sin(obs.pose.theta)} * plan_offset;
+  p.s0 = solver::State(at.x, at.y, obs.pose.theta);
   p.u_prev = solver::Input(obs.v, obs.omega);
   p.v_ref = approach_speed(obs, nominal_v_ref(obs, v_ref_param), p.horizon * p.dt);
   p.limits.v_min = std::max(0.0, robot.min_speed);
@@ -140,6 +145,7 @@ void fit_to_body(const BodyShape& body, double margin, solver::MovingCircle& c) 
   c.r += inflate;
   if (c.growth > 0.0) c.r_start += inflate;
   c.body_half_length = body.half_length;
+  c.body_offset = body.offset;
 }
 
 solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, const BodyShape& body,
@@ -179,12 +185,13 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
   return {};
 }
 
-void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t) {
+void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t,
+                     double plan_offset) {
   t.states.resize(horizon + 1);
   t.inputs.resize(horizon);
   for (int k = 0; k <= horizon; ++k) {
     const solver::State s = solver.state(z, k);
-    t.states[k] = {{s(0), s(1)}, s(2)};
+    t.states[k] = {{s(0) + plan_offset * std::cos(s(2)), s(1) + plan_offset * std::sin(s(2))}, s(2)};
   }
   for (int k = 0; k < horizon; ++k) {
     const solver::Input u = solver.input(z, k);

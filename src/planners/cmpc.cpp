@@ -236,8 +236,8 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
 
 solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
-  const BodyShape body = shared_.body(robot);  // the robot in every keep-out circle
-  branch::set_measured_state(obs, shared_.v_ref_param, problem_);
+  const BodyShape body = shared_.body(robot);  // the robot in every keep-out circle, at the planned point
+  branch::set_measured_state(obs, shared_.v_ref_param, problem_, body.offset);
   // Speed floor and cap of eq. (risk_radius) relative to the robot's reference speed (defaults).
   // (The nominal reference speed, not the goal approach's lower one: approach_speed in branch_common.)
   const double v_ref = branch::nominal_v_ref(obs, shared_.v_ref_param);
@@ -248,7 +248,10 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
   risk_params_.braking_delay = obs.control_period;
   risk_params_.braking_decel = robot.max_decel;
-  risk_params_.body = body.half_length > 0.0 ? body : BodyShape{};  // (the circle: the bounding radius rule)
+  // The containment rule measures from the observed pose, the footprint centre (offset 0); the
+  // circle footprint keeps the bounding-radius rule.
+  risk_params_.body = body.half_length > 0.0 ? body : BodyShape{};
+  risk_params_.body.offset = 0.0;
   // Relaxation after repeated failures: slower assumed hidden obstacles and half the speed.
   const double vobs_scale = relax_vobs_scale();
   if (relax_level_ > 0) problem_.v_ref *= 0.5;
@@ -318,7 +321,7 @@ void CmpcPlanner::fill_plan(const Observation& obs, const solver::SolveReport& r
     PlannedTrajectory& t = out.branches[z];
     t.label = branch_label(branch_vobs_[z]);
     t.probability = 1.0 / problem_.n_branches;
-    branch::copy_trajectory(solver_, z, shared_.horizon, t);
+    branch::copy_trajectory(solver_, z, shared_.horizon, t, shared_.plan_offset(*obs.robot));
     for (const RiskCircle& rc : branch_risk_[z]) out.risk_regions.push_back({z, rc.circle});
   }
   for (const OccludedRegion& r : regions_) branch::record_occluded_region(r, obs, out);

@@ -302,7 +302,7 @@ void ControlTreePlanner::select_hypotheses(const Observation& obs) {
 
 solver::InputCheck ControlTreePlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const BodyShape body = shared_.body(*obs.robot);  // the robot in every keep-out circle
-  branch::set_measured_state(obs, shared_.v_ref_param, problem_);
+  branch::set_measured_state(obs, shared_.v_ref_param, problem_, body.offset);
   const Vec2 target = branch::terminal_target(guidance_, guide, problem_.v_ref * problem_.horizon * problem_.dt);
   branch::obstacles_in_range(obs, shared_.obstacle_range, obstacle_order_);
 
@@ -343,7 +343,7 @@ void ControlTreePlanner::fill_plan(const Observation& obs, const solver::SolveRe
     PlannedTrajectory& t = out.branches[b];
     t.label = branch_label(branch_mask_[b], n_hyp);
     t.probability = branch_p_[b];
-    branch::copy_trajectory(solver_, b, shared_.horizon, t);
+    branch::copy_trajectory(solver_, b, shared_.horizon, t, shared_.plan_offset(*obs.robot));
     // The hypothesised obstacles of this branch, drawn as its "risk regions".
     for (int i = 0; i < n_hyp; ++i)
       if ((branch_mask_[b] >> i) & 1u) out.risk_regions.push_back({b, hypotheses_[active_[i]].circle});

@@ -7,7 +7,7 @@ const std::vector<PlannerPreset>& planner_presets() {
   static const std::vector<PlannerPreset> presets = {
       {"paper-literal",
        "every solver value and rule as printed in the paper (penalties 1, fixed rho_cons, its stopping rule only, "
-       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle, visible obstacles only)",
+       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only)",
        {"mpc-best", "mpc-worst", "cmpc0", "cmpc"},
        {
            {"rho_kin", "1"},
@@ -25,6 +25,7 @@ const std::vector<PlannerPreset>& planner_presets() {
            {"recovery_iterations", "0"},
            {"recovery_rollout", "false"},
            {"footprint", "circle"},
+           {"plan_point", "centre"},
        }},
   };
   return presets;

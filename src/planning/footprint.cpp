@@ -17,7 +17,7 @@ bool footprint_from_string(const std::string& name, FootprintModel& out) {
 
 double BodyShape::distance(const Pose& pose, const Vec2& c) const {
   const Vec2 h{std::cos(pose.theta), std::sin(pose.theta)};
-  const double along = std::clamp(dot(c - pose.p, h), -half_length, half_length);
+  const double along = std::clamp(dot(c - pose.p, h), offset - half_length, offset + half_length);
   return occnav::distance(pose.p + h * along, c) - radius;
 }
 

@@ -169,7 +169,8 @@ InputCheck ProblemSpec::validate() const {
                  require(std::isfinite(m.speed_gain2) && m.speed_gain2 >= 0.0, "speed_gain2", m.speed_gain2,
                          "must be finite and >= 0 s^2/m", z, j),
                  require(std::isfinite(m.body_half_length) && m.body_half_length >= 0.0, "body_half_length",
-                         m.body_half_length, "must be finite and >= 0 m", z, j)});
+                         m.body_half_length, "must be finite and >= 0 m", z, j),
+                 require(std::isfinite(m.body_offset), "body_offset", m.body_offset, "must be finite", z, j)});
       if (!c.ok()) return c;
     }
     c = first({require_finite(b.guidance, "guidance", z),

@@ -310,7 +310,8 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
       double sigma = 0.0;
       const Eigen::Vector2d dq = ci.body_point(p, c, s, ck, &sigma) - ck;
       const Eigen::Vector2d h(c, s), hp(-s, c);
-      if (ci.body_half_length > 0.0 && std::abs(sigma) < ci.body_half_length) {
+      if (ci.body_half_length > 0.0 && sigma > ci.body_offset - ci.body_half_length &&
+          sigma < ci.body_offset + ci.body_half_length) {
         // Interior: ‖q − c‖² = ‖w‖² − (w·h)², w = c − p (the distance to the axis line).
         const Eigen::Vector2d w = ck - p;
         const double wh = w.dot(h), whp = w.dot(hp);
@@ -322,7 +323,7 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
         values[hess_slot(z, k, 6)] += lam * ptheta.y();
         values[hess_slot(z, k, kItheta)] += lam * 2.0 * (whp * whp - wh * wh);
       } else {
-        // The state point or a segment end σ* = ±a: the point p + σ*·h.
+        // The state point, an offset point or a segment end σ* = o ± a: the point p + σ*·h.
         values[hess_slot(z, k, kIpx)] -= 2.0 * lam;
         values[hess_slot(z, k, kIpy)] -= 2.0 * lam;
         if (sigma != 0.0) {

@@ -30,7 +30,8 @@ void write_problems(std::ostream& f, const std::vector<RecordedProblem>& probs) 
         f << kind << c.c0.transpose() << ' ' << c.vel.transpose() << ' ' << c.r;
         if (c.speed_dependent()) f << ' ' << c.speed_gain << ' ' << c.speed_gain2;
         else if (c.growth > 0.0) f << ' ' << c.r_start << ' ' << c.growth;
-        if (c.body_half_length != 0.0) f << " segment " << c.body_half_length;
+        if (c.body_half_length != 0.0 || c.body_offset != 0.0) f << " segment " << c.body_half_length;
+        if (c.body_offset != 0.0) f << " offset " << c.body_offset;
         f << '\n';
       }
     }
@@ -77,8 +78,9 @@ std::vector<RecordedProblem> read_problems(std::istream& f, const std::string& n
         const auto bad = [&] { return std::runtime_error(name + ": bad circle record '" + word + line + "'"); };
         if (!fields) throw bad();
         std::string extra;
-        if (fields >> extra) {  // an optional "segment a" (MovingCircle::body_half_length)
-          if (extra != "segment" || !(fields >> c.body_half_length) || (fields >> extra)) throw bad();
+        if (fields >> extra) {  // an optional "segment a [offset o]" (MovingCircle::body_half_length, body_offset)
+          if (extra != "segment" || !(fields >> c.body_half_length)) throw bad();
+          if (fields >> extra && (extra != "offset" || !(fields >> c.body_offset) || (fields >> extra))) throw bad();
         }
         demand_ok(j < n_obs ? b.add_obstacle(c) : b.add_risk(c), name + ": problem " + std::to_string(out.size()));
       }

@@ -9,7 +9,7 @@
 //   circle cx cy vx vy r                                    (n_obstacles + n_risk times)
 //   gcircle cx cy vx vy r r_start growth                    (in place of circle: a growing risk circle)
 //   scircle cx cy vx vy r speed_gain speed_gain2            (in place of circle: a speed-dependent one)
-//   ... segment a                                           (any circle record may end so: body_half_length)
+//   ... segment a [offset o]                                (any circle record may end so: body_half_length, body_offset)
 #pragma once
 
 #include <iosfwd>

@@ -34,7 +34,8 @@ std::vector<ParamDecl> cost_params();
 ParamDecl rho_input_param();
 // warm_start_shift.
 ParamDecl warm_start_shift_param();
-// safety_margin, obstacle_range, guidance_samples (`guidance_note`, e.g. " (as cmpc)", ends its help).
+// safety_margin, footprint, plan_point, obstacle_range, guidance_samples (`guidance_note`, e.g.
+// " (as cmpc)", ends its help).
 std::vector<ParamDecl> scope_params(const std::string& guidance_note = "");
 
 // The values of the parameters above, read once.
@@ -49,6 +50,13 @@ struct SharedOptions {
   double obstacle_range = 15.0; // obstacle_range, m
   int guidance_samples = 200;   // guidance_samples
   FootprintModel footprint = FootprintModel::kCapsule;  // footprint
+  // plan_point: the point whose motion the solver's unicycle (eq. ctrl system detail) describes.
+  // The car's rear-axle midpoint moves exactly so (v along the heading, θ' = v·tan δ / wheelbase);
+  // its footprint centre, the observed pose, also slides sideways at θ'·wheelbase/2 (about 10° of
+  // slip at a quarter of full lock), so a plan for the centre cuts the inside of every turn. true:
+  // the rear axle (the solver's state is the pose half a wheelbase behind the centre and the
+  // keep-out shape sits that far ahead of it); false: the centre (paper).
+  bool plan_rear_axle = true;
 
   // Stages the previous solution is shifted for a control period of `control_period` s: the
   // warm_start_shift parameter, or (−1) control_period / dt, a fractional number of stages.
@@ -56,8 +64,15 @@ struct SharedOptions {
   // The guidance planner's settings: guidance_samples, margin = safety_margin, T_h = N·dt, the
   // footprint.
   GuidanceParams guidance() const;
-  // The robot's shape in the keep-out constraints (planning/footprint.hpp).
-  BodyShape body(const RobotSpec& robot) const { return body_shape(robot, footprint); }
+  // The robot's shape in the keep-out constraints (planning/footprint.hpp), placed at the planned
+  // point: offset = plan_offset(robot).
+  BodyShape body(const RobotSpec& robot) const {
+    BodyShape b = body_shape(robot, footprint);
+    b.offset = plan_offset(robot);
+    return b;
+  }
+  // How far the footprint centre lies ahead of the planned point, m: wheelbase/2 or 0.
+  double plan_offset(const RobotSpec& robot) const { return plan_rear_axle ? 0.5 * robot.wheelbase : 0.0; }
 };
 SharedOptions read_shared_options(const ParamSet& p);
 
@@ -81,7 +96,9 @@ inline std::int64_t circle_id(CircleKind kind, int obstacle, std::int64_t piece)
 // the goal is reached.
 Vec2 terminal_target(const GuidancePlanner& guidance, const GuidanceResult& result, double reach);
 
-void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p);
+// `plan_offset` (SharedOptions::plan_offset): s(0) is the observed pose moved that far back along
+// its heading (the rear axle), 0: the observed pose (the footprint centre).
+void set_measured_state(const Observation& obs, double v_ref_param, solver::ProblemSpec& p, double plan_offset = 0.0);
 
 // The nominal reference speed: `v_ref_param`, or the observation's when it is < 0 (before the
 // goal approach lowers it; set_measured_state writes the lowered one into the problem).
@@ -117,7 +134,10 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
 // probability are left to the caller).
-void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t);
+// States are moved `plan_offset` ahead along their heading, so the plan record holds the footprint
+// centre's path whatever point was planned.
+void copy_trajectory(const solver::ConsensusSolver& solver, int z, int horizon, PlannedTrajectory& t,
+                     double plan_offset = 0.0);
 
 // Appends the record of `r` (skipped when the robot is inside the occluder's circle: no cone).
 void record_occluded_region(const OccludedRegion& r, const Observation& obs, Plan& out);

@@ -26,9 +26,14 @@ bool footprint_from_string(const std::string& name, FootprintModel& out);
 struct BodyShape {
   double half_length = 0.0;  // half-length of the axis segment, m (0: a circle)
   double radius = 0.0;       // radius swept along it, m
+  // Where the segment's midpoint (the footprint centre) lies ahead of the pose the shape is placed
+  // at, m: 0 when that pose is the footprint centre; half the wheelbase when it is the rear axle,
+  // the point of a car that moves as a unicycle (plan_point = rear_axle, branch_common.hpp).
+  double offset = 0.0;
 
   // Distance from point `c` to the shape of a robot at `pose`, m (negative inside; the distance
-  // to the axis segment less the radius).
+  // to the axis segment {pose.p + σ·h : offset − half_length ≤ σ ≤ offset + half_length} less the
+  // radius).
   double distance(const Pose& pose, const Vec2& c) const;
 };
 

@@ -78,7 +78,8 @@ const char* to_string(InputCheck::Kind k);
 // motion) and eq. (Grisk) (risk regions, vel = 0). The constraint at state s(j), j = 1 … N, is
 //   g = r² − ‖q(j) − c(j)‖² ≤ 0        (m²)
 // where q is the point of the robot's axis segment {p + σ·h : |σ| ≤ a}, h = (cos θ, sin θ), nearest
-// to c: σ* = clamp((c − p)·h, −a, a). With a = body_half_length > 0 the robot is a capsule (the
+// to c: σ* = clamp((c − p)·h, o − a, o + a) (o = body_offset, 0 but for a robot planned at a point
+// behind its footprint centre). With a = body_half_length > 0 the robot is a capsule (the
 // segment swept by a disc; planning/footprint.hpp) and ‖q − c‖ is the distance from c to its axis,
 // so the constraint keeps the capsule out of the circle. g is continuously differentiable: by the
 // envelope theorem ∇_p g = −2(q − c) and ∂g/∂θ = −2(q − c)·σ*·(−sin θ, cos θ) in both the clamped
@@ -99,6 +100,10 @@ struct MovingCircle {
   double speed_gain2 = 0.0;  // s²/m
   // Half-length a of the robot's axis segment, m (≥ 0; 0: the state point itself).
   double body_half_length = 0.0;
+  // Offset o of the segment's midpoint ahead of the state point, m: the segment is
+  // {p + σ·h : o − a ≤ σ ≤ o + a}. A car planned at its rear axle (the point that moves as the
+  // unicycle of eq. ctrl system detail) has its footprint centre half a wheelbase ahead.
+  double body_offset = 0.0;
   // Identity of the circle across solve() calls (ConsensusSolver's warm start): its multipliers
   // λ_obs / λ_risk follow the circle of the previous solve with the same id and kind (obstacle or
   // risk), wherever its slot is now; a circle with an id not seen before starts at 0. The callers
@@ -122,12 +127,13 @@ struct MovingCircle {
   // of the axis segment nearest to c, m; its position σ* along the heading into *sigma.
   Eigen::Vector2d body_point(const Eigen::Vector2d& p, double cos_theta, double sin_theta, const Eigen::Vector2d& c,
                              double* sigma) const {
-    if (body_half_length == 0.0) {
+    if (body_half_length == 0.0 && body_offset == 0.0) {
       *sigma = 0.0;
       return p;
     }
     const double along = (c.x() - p.x()) * cos_theta + (c.y() - p.y()) * sin_theta;
-    const double s = along < -body_half_length ? -body_half_length : (along > body_half_length ? body_half_length : along);
+    const double lo = body_offset - body_half_length, hi = body_offset + body_half_length;
+    const double s = along < lo ? lo : (along > hi ? hi : along);
     *sigma = s;
     return Eigen::Vector2d(p.x() + s * cos_theta, p.y() + s * sin_theta);
   }
@@ -150,10 +156,11 @@ struct BranchSpec {
   double consensus_weight = 1.0;
 
   int n_circles() const { return n_obstacles + n_risk; }
-  // Whether any circle constrains a robot axis segment (MovingCircle::body_half_length > 0).
+  // Whether any circle constrains a robot axis segment or an offset point (MovingCircle::
+  // body_half_length or body_offset not 0).
   bool any_body_segment() const {
     for (int j = 0; j < n_circles(); ++j)
-      if (circles[j].body_half_length != 0.0) return true;
+      if (circles[j].body_half_length != 0.0 || circles[j].body_offset != 0.0) return true;
     return false;
   }
   // Appends a visible obstacle. Obstacles must be added before risk circles. Returns

@@ -21,8 +21,9 @@ using Dense = std::vector<std::vector<double>>;
 
 // Two branches, N = 6, a moving obstacle and a static one in both, risk circles in branch 1,
 // consensus on states and inputs over 3 stages, acceleration rows on. With `capsule` > 0 every
-// circle keeps out a robot axis segment of that half-length (MovingCircle::body_half_length).
-solver::ProblemSpec small_problem(double capsule = 0.0) {
+// circle keeps out a robot axis segment of that half-length (MovingCircle::body_half_length),
+// its midpoint `offset` ahead of the state point (body_offset: a car planned at its rear axle).
+solver::ProblemSpec small_problem(double capsule = 0.0, double offset = 0.0) {
   solver::ProblemSpec p;
   p.horizon = 6;
   p.dt = 0.25;
@@ -42,14 +43,19 @@ solver::ProblemSpec small_problem(double capsule = 0.0) {
       solver::demand_ok(b.add_risk({1.0, 1.0}, 0.5));
     }
     b.consensus_weight = z == 0 ? 0.3 : 0.7;
-    for (int j = 0; j < b.n_circles(); ++j) b.circles[j].body_half_length = capsule;
+    for (int j = 0; j < b.n_circles(); ++j) {
+      b.circles[j].body_half_length = capsule;
+      b.circles[j].body_offset = offset;
+    }
   }
   return p;
 }
 
 // The capsule half-length of each derivative test: the paper's point robot, and an axis long
 // enough that the nearest axis point is inside the segment for some rows and at an end for others.
-constexpr double kCapsules[] = {0.0, 0.6};
+// (half-length, offset): the paper's point robot, a centred axis, and one a quarter metre ahead
+// of the state point.
+constexpr std::pair<double, double> kCapsules[] = {{0.0, 0.0}, {0.6, 0.0}, {0.6, 0.25}};
 
 // A generic point near the cold start (inputs and states perturbed, so no term vanishes).
 std::vector<double> test_point(const CmpcNlp& nlp, unsigned seed) {
@@ -106,8 +112,8 @@ TEST(CmpcNlp, ObjectiveIsTheWeightedBranchCost) {
 }
 
 TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
-  for (double capsule : kCapsules) {
-  const CmpcNlp nlp(small_problem(capsule));
+  for (const auto& [capsule, offset] : kCapsules) {
+  const CmpcNlp nlp(small_problem(capsule, offset));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   for (unsigned seed : {5u, 6u}) {
     const std::vector<double> x = test_point(nlp, seed);
@@ -130,9 +136,9 @@ TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
 // ∇²(objective) and ∇²(row r) one at a time: obj_factor/λ picks the term, the finite difference
 // is taken on the exact gradient (objective) or the exact Jacobian row (constraints).
 TEST(CmpcNlp, LagrangianHessianMatchesFiniteDifferencesTermByTerm) {
-  for (double capsule : kCapsules) {
-  SCOPED_TRACE("capsule half-length " + std::to_string(capsule));
-  const CmpcNlp nlp(small_problem(capsule));
+  for (const auto& [capsule, offset] : kCapsules) {
+  SCOPED_TRACE("capsule half-length " + std::to_string(capsule) + ", offset " + std::to_string(offset));
+  const CmpcNlp nlp(small_problem(capsule, offset));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   const std::vector<double> x = test_point(nlp, 7);
   if (capsule > 0.0) {
@@ -146,7 +152,7 @@ TEST(CmpcNlp, LagrangianHessianMatchesFiniteDifferencesTermByTerm) {
       double sigma = 0.0;
       c.body_point({x[nlp.index(z, k, solver::kIpx)], x[nlp.index(z, k, solver::kIpy)]}, std::cos(th), std::sin(th),
                    c.centre_at(k + 1, nlp.problem().dt), &sigma);
-      (std::abs(sigma) < capsule ? inside : at_end) += 1;
+      (sigma > offset - capsule && sigma < offset + capsule ? inside : at_end) += 1;
     }
     EXPECT_GT(inside, 0);
     EXPECT_GT(at_end, 0);

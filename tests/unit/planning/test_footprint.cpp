@@ -49,6 +49,20 @@ TEST(Footprint, CapsuleDistanceByHand) {
   EXPECT_NEAR(b.distance(pose, {1.2, 2.5}), 0.2 - 0.5, 1e-12);                 // inside: negative
 }
 
+TEST(Footprint, CapsuleDistanceFromAPoseBehindItsCentre) {
+  // The same 4 × 1 robot placed by a pose 1.5 m behind its centre (offset 1.5): the pose (1, 0.5)
+  // facing +y puts the axis again from (1, 0) to (1, 4), so every distance is the one above.
+  BodyShape b = body_shape(robot(4.0, 1.0), FootprintModel::kCapsule);
+  b.offset = 1.5;
+  const Pose pose{{1.0, 0.5}, M_PI / 2};
+  EXPECT_NEAR(b.distance(pose, {3.0, 3.0}), 2.0 - 0.5, 1e-12);
+  EXPECT_NEAR(b.distance(pose, {1.0, 7.0}), 3.0 - 0.5, 1e-12);
+  EXPECT_NEAR(b.distance(pose, {4.0, -4.0}), std::hypot(3.0, 4.0) - 0.5, 1e-12);
+  EXPECT_NEAR(b.distance(pose, {1.2, 2.5}), 0.2 - 0.5, 1e-12);
+  // Behind the pose: the rear end is 1.5 − 2 = −0.5 m along the heading, at (1, 0).
+  EXPECT_NEAR(b.distance(pose, {1.0, -1.0}), 1.0 - 0.5, 1e-12);
+}
+
 TEST(Footprint, CapsuleContainsTheRobotRectangle) {
   // For any point, the capsule is at least as near as the rectangle (it contains it), and no
   // nearer than the rectangle less W/2 (it reaches W/2 beyond the ends and is exact at the sides).

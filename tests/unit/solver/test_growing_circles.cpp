@@ -92,6 +92,7 @@ TEST(GrowingCircle, RecordedProblemsKeepTheRobotAxis) {
   obstacle.vel = {0.0, -0.5};
   obstacle.r = 1.2;
   obstacle.body_half_length = 0.4;
+  obstacle.body_offset = 0.25;
   ASSERT_TRUE(probs[0].problem.branches[0].add_obstacle(obstacle).ok());
   MovingCircle risk;
   risk.c0 = {5.0, 0.5};
@@ -109,6 +110,8 @@ TEST(GrowingCircle, RecordedProblemsKeepTheRobotAxis) {
   ASSERT_EQ(b.n_obstacles, 1);
   ASSERT_EQ(b.n_risk, 2);
   EXPECT_EQ(b.circles[0].body_half_length, 0.4);
+  EXPECT_EQ(b.circles[0].body_offset, 0.25);
+  EXPECT_EQ(b.circles[1].body_offset, 0.0);
   EXPECT_EQ(b.circles[0].vel.y(), -0.5);
   EXPECT_EQ(b.circles[1].body_half_length, 2.25);
   EXPECT_EQ(b.circles[1].growth, 0.5);
@@ -116,6 +119,8 @@ TEST(GrowingCircle, RecordedProblemsKeepTheRobotAxis) {
   // A malformed tail is refused with the record named.
   std::stringstream bad(ss.str().replace(ss.str().find("segment 0.4"), 11, "segment x"));
   EXPECT_THROW(read_problems(bad, "bad.txt"), std::runtime_error);
+  std::stringstream bad_offset(ss.str().replace(ss.str().find("offset 0.25"), 11, "offset 0.25 9"));
+  EXPECT_THROW(read_problems(bad_offset, "bad-offset.txt"), std::runtime_error);
   // A negative half-length is refused by the problem's own check.
   std::stringstream negative(ss.str().replace(ss.str().find("segment 0.4"), 11, "segment -1"));
   EXPECT_THROW(read_problems(negative, "negative.txt"), std::runtime_error);

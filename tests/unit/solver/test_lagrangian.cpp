@@ -57,15 +57,19 @@ void make_speed_dependent(ProblemSpec& p, int branch) {
 
 // Gives every circle of `branch` the robot's axis segment of half-length `a` (a capsule robot,
 // MovingCircle::body_half_length), so both the interior and the clamped case occur.
-void make_capsule(ProblemSpec& p, int branch, double a) {
+void make_capsule(ProblemSpec& p, int branch, double a, double offset = 0.0) {
   BranchSpec& b = p.branches[branch];
-  for (int j = 0; j < b.n_circles(); ++j) b.circles[j].body_half_length = a;
+  for (int j = 0; j < b.n_circles(); ++j) {
+    b.circles[j].body_half_length = a;
+    b.circles[j].body_offset = offset;
+  }
 }
 
-void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false, double capsule = 0.0) {
+void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false, double capsule = 0.0,
+                    double offset = 0.0) {
   Fixture f(branch, with_accel_limit);
   if (speed_risk) make_speed_dependent(f.p, branch);
-  if (capsule > 0.0) make_capsule(f.p, branch, capsule);
+  if (capsule > 0.0 || offset != 0.0) make_capsule(f.p, branch, capsule, offset);
   const int n = f.p.horizon;
   std::array<StageVec, kMaxHorizon> grad;
   std::array<StageMat, kMaxHorizon> d, e;
@@ -106,12 +110,23 @@ TEST(Lagrangian, GradientMatchesFiniteDifferencesWithACapsuleRobot) {
     }
 }
 
+// A robot planned at its rear axle: the segment sits `offset` ahead of the state point (the car's
+// footprint centre half a wheelbase ahead), and a point robot offset ahead (a zero-length segment).
+TEST(Lagrangian, GradientMatchesFiniteDifferencesWithTheSegmentAheadOfTheState) {
+  for (const auto& [a, o] : {std::pair{0.4, 0.25}, std::pair{1.5, 0.25}, std::pair{0.0, 0.3}})
+    for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) {
+      check_gradient(0, false, rule, false, a, o);
+      check_gradient(2, true, rule, true, a, o);
+    }
+}
+
 TEST(Lagrangian, GaussNewtonHessianIsSymmetricPositiveSemidefinite) {
-  for (int variant = 0; variant < 3; ++variant) {
+  for (int variant = 0; variant < 4; ++variant) {
     const bool speed_risk = variant >= 1;
     Fixture f(2, true);
     if (speed_risk) make_speed_dependent(f.p, 2);
     if (variant == 2) make_capsule(f.p, 2, 0.4);
+    if (variant == 3) make_capsule(f.p, 2, 0.4, 0.25);
     const int n = f.p.horizon;
     std::array<StageVec, kMaxHorizon> grad;
     std::array<StageMat, kMaxHorizon> d, e;
@@ -264,6 +279,42 @@ TEST(Lagrangian, FeasibilityOfACapsuleRobot) {
   circle.body_half_length = 1.2;
   ASSERT_TRUE(q.branches[0].add_obstacle(circle).ok());
   EXPECT_NEAR(feasibility(q, 0, y.data()).circle, 0.1, 1e-12);
+}
+
+TEST(Lagrangian, FeasibilityOfASegmentAheadOfTheState) {
+  // s(1) = (0.25, 0) heading +x, a segment of half-length 0.4 whose midpoint is 0.25 ahead of the
+  // state (a car planned at its rear axle): it runs from x = 0.1 to x = 0.9. A circle at
+  // (1.15, 0.6) is √(0.25² + 0.6²) = 0.65 m from its front end (0.7810 m from the centred
+  // segment's); at (−0.1, 0.5), behind, √(0.2² + 0.5²) = 0.5385 m from its rear end (0.5 m beside
+  // the centred one, which reaches back to x = −0.15). A radius of 0.7 is 0.05 m into the first.
+  ProblemSpec p = testing::straight_run();
+  p.horizon = 1;
+  const std::array<StageVec, kMaxHorizon> x = exact_rollout(p, Input(1.0, 0.0));
+  struct Case {
+    Eigen::Vector2d c;
+    double offset, dist;
+  };
+  for (const Case& k : {Case{{1.15, 0.6}, 0.25, std::hypot(0.25, 0.6)}, Case{{1.15, 0.6}, 0.0, std::hypot(0.5, 0.6)},
+                        Case{{-0.1, 0.5}, 0.25, std::hypot(0.2, 0.5)}, Case{{-0.1, 0.5}, 0.0, 0.5}})
+    for (double r : {0.3, k.dist + 0.05}) {
+      ProblemSpec q = p;
+      MovingCircle circle;
+      circle.c0 = k.c;
+      circle.r = r;
+      circle.body_half_length = 0.4;
+      circle.body_offset = k.offset;
+      ASSERT_TRUE(q.branches[0].add_obstacle(circle).ok());
+      EXPECT_NEAR(feasibility(q, 0, x.data()).circle, std::max(0.0, r - k.dist), 1e-12)
+          << k.c.transpose() << " offset " << k.offset << " r " << r;
+    }
+  // A non-finite offset is refused by validation.
+  ProblemSpec bad = p;
+  MovingCircle circle;
+  circle.r = 0.5;
+  circle.c0 = {3.0, 0.0};
+  circle.body_offset = std::nan("");
+  ASSERT_TRUE(bad.branches[0].add_obstacle(circle).ok());
+  EXPECT_FALSE(bad.validate().ok());
 }
 
 }  // namespace
