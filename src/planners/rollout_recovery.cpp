@@ -20,8 +20,10 @@ void positions(const solver::ProblemSpec& p, const std::vector<solver::Input>& u
   }
 }
 
+// With `obstacles_only`, the visible obstacles' circles (eq. Gobs) alone, not the risk circles;
+// with `static_only` too, only those that do not move (vel = 0).
 double margin_of(const solver::ProblemSpec& p, const std::vector<solver::State>& states,
-                 const std::vector<solver::Input>& u) {
+                 const std::vector<solver::Input>& u, bool obstacles_only = false, bool static_only = false) {
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < states.size(); ++k) {
     const int j = static_cast<int>(k) + 1;  // state s(j), as in the solver's constraints
@@ -29,8 +31,10 @@ double margin_of(const solver::ProblemSpec& p, const std::vector<solver::State>&
     const double cth = std::cos(s(2)), sth = std::sin(s(2));
     for (int z = 0; z < p.n_branches; ++z) {
       const solver::BranchSpec& b = p.branches[static_cast<std::size_t>(z)];
-      for (int i = 0; i < b.n_circles(); ++i) {
+      const int circles = obstacles_only ? b.n_obstacles : b.n_circles();
+      for (int i = 0; i < circles; ++i) {
         const solver::MovingCircle& c = b.circles[static_cast<std::size_t>(i)];
+        if (static_only && !c.vel.isZero()) continue;
         const Eigen::Vector2d ck = c.centre_at(j, p.dt);
         double sigma = 0.0;
         m = std::min(m, (c.body_point(s.head<2>(), cth, sth, ck, &sigma) - ck).norm() - c.radius_at(j, p.dt, u[k](0)));
@@ -108,9 +112,54 @@ bool RolloutSearch::best(const solver::ProblemSpec& p, bool allow_escape, Rollou
     }
   }
   if (progress) return true;
-  if (!escape) return false;
+  if (escape) {
+    out.inputs = escape_;
+    out.end_distance = escape_end;
+    return true;
+  }
+  return evade(p, a_dt, v0, v_ref, out);
+}
+
+bool RolloutSearch::evade(const solver::ProblemSpec& p, double a_dt, double v0, double v_ref, Rollout& out) {
+  const int n = p.horizon;
+  const Eigen::Vector2d g = p.branches[0].guidance;
+  // Braking to a stop straight ahead, what the planner does otherwise.
+  speed_profile(v0, 0.0, a_dt, 0, n, speeds_);
+  for (int k = 0; k < n; ++k) trial_[static_cast<std::size_t>(k)] = solver::Input(speeds_[static_cast<std::size_t>(k)], 0.0);
+  positions(p, trial_, positions_);
+  const double stand = margin_of(p, positions_, trial_, true);
+  if (stand >= 0.0) return false;  // no visible obstacle reaches the braking robot
+  // A candidate is taken only if it keeps clear of every static obstacle (margin ≥ 0) and does
+  // better than the stop against the visible obstacles: evading a mover never means driving into a
+  // block.
+  double best = stand;
+  bool found = false;
+  const double kmax = p.limits.kappa_max;
+  for (const double frac : {0.5, 0.25}) {
+    const double v_c = std::max(p.limits.v_min, frac * v_ref);
+    for (const int move : {n / 2, n / 4}) {
+      if (move < 1) continue;
+      speed_profile(v0, v_c, a_dt, move, n, speeds_);
+      for (int ia = -4; ia <= 4; ++ia)
+        for (int ib = -4; ib <= 4; ++ib) {
+          const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
+          for (int k = 0; k < n; ++k) {
+            const double vk = speeds_[static_cast<std::size_t>(k)];
+            trial_[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
+          }
+          positions(p, trial_, positions_);
+          const double m = margin_of(p, positions_, trial_, true);
+          if (m > best && margin_of(p, positions_, trial_, true, true) >= 0.0) {
+            best = m;
+            found = true;
+            escape_ = trial_;
+            out.end_distance = (positions_.back().head<2>() - g).norm();
+          }
+        }
+    }
+  }
+  if (!found) return false;
   out.inputs = escape_;
-  out.end_distance = escape_end;
   return true;
 }
 

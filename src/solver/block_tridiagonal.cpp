@@ -36,25 +36,44 @@ inline bool cholesky_5x5(StageMat& s, StageVec& inv) {
   return true;
 }
 
-// y = L⁻¹·r (forward substitution with the reciprocal pivots).
-inline void lower_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+// m = L⁻¹ for the lower-triangular L with reciprocal pivots inv: column j by forward
+// substitution (the five columns are independent of each other).
+inline void lower_inverse(const StageMat& l, const StageVec& inv, StageMat& m) {
+  m.setZero();
   #pragma GCC unroll 5
-  for (int i = 0; i < kN; ++i) {
-    double v = y(i);
+  for (int j = 0; j < kN; ++j) {
+    m(j, j) = inv(j);
     #pragma GCC unroll 5
-    for (int m = 0; m < i; ++m) v -= l(i, m) * y(m);
-    y(i) = v * inv(i);
+    for (int i = j + 1; i < kN; ++i) {
+      double v = 0.0;
+      #pragma GCC unroll 5
+      for (int q = j; q < i; ++q) v += l(i, q) * m(q, j);
+      m(i, j) = -v * inv(i);
+    }
   }
 }
 
-// y = L⁻ᵀ·r (backward substitution).
-inline void upper_solve(const StageMat& l, const StageVec& inv, StageVec& y) {
+// y = L⁻¹·r with the stored inverse (lower triangular).
+inline void lower_apply(const StageMat& li, StageVec& y) {
+  StageVec r = y;
   #pragma GCC unroll 5
-  for (int i = kN - 1; i >= 0; --i) {
-    double v = y(i);
+  for (int i = 0; i < kN; ++i) {
+    double v = 0.0;
     #pragma GCC unroll 5
-    for (int m = i + 1; m < kN; ++m) v -= l(m, i) * y(m);
-    y(i) = v * inv(i);
+    for (int q = 0; q <= i; ++q) v += li(i, q) * r(q);
+    y(i) = v;
+  }
+}
+
+// y = L⁻ᵀ·r with the stored inverse.
+inline void upper_apply(const StageMat& li, StageVec& y) {
+  StageVec r = y;
+  #pragma GCC unroll 5
+  for (int i = 0; i < kN; ++i) {
+    double v = 0.0;
+    #pragma GCC unroll 5
+    for (int q = i; q < kN; ++q) v += li(q, i) * r(q);
+    y(i) = v;
   }
 }
 
@@ -66,27 +85,28 @@ template <bool kUpper>
 bool factor(const StageMat* d, const StageMat* e, int n, double damping, BlockTridiagonalFactor& f) {
   f.n = 0;
   f.upper_c = kUpper;
+  StageVec inv;
   for (int k = 0; k < n; ++k) {
     StageMat s = d[k];
     #pragma GCC unroll 5
     for (int i = 0; i < kN; ++i) s(i, i) += damping;
     if (k > 0) {
-      // C_k·L_{k−1}ᵀ = E_k: row i of C_k by forward substitution against L_{k−1}
-      const StageMat& lp = f.l[k - 1];
-      const StageVec& ip = f.inv_diag[k - 1];
+      // C_k = E_k·L_{k−1}⁻ᵀ: c(i, j) = Σ_q E_k(i, q)·L_{k−1}⁻¹(j, q), q ≤ j (and q ≥ i when E_k is
+      // upper triangular, so C_k(i, j < i) = 0)
+      const StageMat& lip = f.l_inv[k - 1];
       StageMat& c = f.c[k];
       const StageMat& ek = e[k];
       #pragma GCC unroll 5
       for (int i = 0; i < kN; ++i) {
-        const int lo = kUpper ? i : 0;  // C_k(i, j < i) = 0 when E_k is upper triangular
+        const int lo = kUpper ? i : 0;
         #pragma GCC unroll 5
         for (int j = 0; j < lo; ++j) c(i, j) = 0.0;
         #pragma GCC unroll 5
         for (int j = lo; j < kN; ++j) {
-          double v = ek(i, j);
+          double v = 0.0;
           #pragma GCC unroll 5
-          for (int m = lo; m < j; ++m) v -= c(i, m) * lp(j, m);
-          c(i, j) = v * ip(j);
+          for (int q = lo; q <= j; ++q) v += ek(i, q) * lip(j, q);
+          c(i, j) = v;
         }
       }
       // Schur complement D_k − C_k·C_kᵀ, lower triangle (the factorisation reads only that)
@@ -100,8 +120,9 @@ bool factor(const StageMat* d, const StageMat* e, int n, double damping, BlockTr
           s(i, j) -= v;
         }
     }
-    if (!cholesky_5x5(s, f.inv_diag[k])) return false;
+    if (!cholesky_5x5(s, inv)) return false;
     f.l[k] = s;
+    lower_inverse(s, inv, f.l_inv[k]);
   }
   f.n = n;
   return true;
@@ -124,7 +145,7 @@ void solve(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
         r(i) -= v;
       }
     }
-    lower_solve(f.l[k], f.inv_diag[k], r);
+    lower_apply(f.l_inv[k], r);
     x[k] = r;
   }
   // Backward: L_kᵀ·x_k = y_k − C_{k+1}ᵀ·x_{k+1}
@@ -141,7 +162,7 @@ void solve(const BlockTridiagonalFactor& f, const StageVec* b, StageVec* x) {
         r(i) -= v;
       }
     }
-    upper_solve(f.l[k], f.inv_diag[k], r);
+    upper_apply(f.l_inv[k], r);
     x[k] = r;
   }
 }

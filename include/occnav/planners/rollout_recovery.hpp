@@ -18,6 +18,13 @@
 // target) is chosen, if it ends closer to g than the robot is now; ties keep the earlier candidate
 // (deterministic). Its inputs become the solver's seed for the next step. When the caller allows
 // it (after repeated failures), a candidate that makes no progress may be chosen (escape, below).
+//
+// Evasion: when no candidate keeps every circle and even braking to a stop straight ahead runs
+// into a visible obstacle's predicted path (a mover crossing towards the robot: eq. Gobs violated
+// by the stop), the candidate that keeps the largest margin against the visible obstacles alone
+// is taken, if it beats the stop against them and keeps clear of every static one. A real obstacle on a collision course outranks the risk
+// circles, which stand for obstacles that may not exist (measured on corridor seeds 10 and 48:
+// cmpc0 stood in failed solves while a seen mover drove into it).
 #pragma once
 
 #include <vector>
@@ -41,10 +48,12 @@ class RolloutSearch {
  public:
   // One pass over the candidates (above). The best feasible candidate that makes progress goes
   // into `out`; when none does and `allow_escape`, the feasible candidate whose smallest margin
-  // is largest (and > 0), to leave a place where the optimiser keeps failing. False when neither.
+  // is largest (and > 0), to leave a place where the optimiser keeps failing; when neither, the
+  // evasion (above). False when none applies.
   bool best(const solver::ProblemSpec& p, bool allow_escape, Rollout& out);
 
  private:
+  bool evade(const solver::ProblemSpec& p, double a_dt, double v0, double v_ref, Rollout& out);
   std::vector<double> speeds_;
   std::vector<solver::Input> trial_, escape_;
   std::vector<solver::State> positions_;

@@ -1,8 +1,10 @@
 // Symmetric positive-definite block-tridiagonal systems with 5×5 blocks: the Newton matrix of one
 // branch in stage ordering (problem.hpp). Block Cholesky factorisation H = L·Lᵀ with L block lower
 // bidiagonal, O(N) work, no heap. The 5×5 kernels (Cholesky of a pivot block, C_k, the Schur
-// complement, the triangular solves) are written out with fixed trip counts and use the stored
-// reciprocals of L_k's diagonal, so no division is on the dependent path of a solve.
+// complement) are written out with fixed trip counts. Each L_k⁻¹ is formed once, beside the next
+// stage's work, and stored: C_{k+1} = E_{k+1}·L_k⁻ᵀ and the two substitutions of a solve are then
+// products with it, independent dot products instead of chains of five dependent steps (a solve
+// is latency-bound: each stage waits on the one before).
 //
 //       ⎡ D_0  E_1ᵀ             ⎤            ⎡ L_0               ⎤
 //   H = ⎢ E_1  D_1  E_2ᵀ        ⎥ ,     L =  ⎢ C_1  L_1          ⎥
@@ -19,9 +21,9 @@ namespace occnav::solver {
 
 // Factor and solve storage for one horizon (caller-owned, e.g. part of a solver workspace).
 struct BlockTridiagonalFactor {
-  std::array<StageMat, kMaxHorizon> l{};  // lower-triangular diagonal factors L_k
-  std::array<StageMat, kMaxHorizon> c{};  // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
-  std::array<StageVec, kMaxHorizon> inv_diag{};  // 1 / L_k(i, i)
+  std::array<StageMat, kMaxHorizon> l{};      // lower-triangular diagonal factors L_k
+  std::array<StageMat, kMaxHorizon> l_inv{};  // their inverses L_k⁻¹ (lower triangular)
+  std::array<StageMat, kMaxHorizon> c{};      // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
   int n = 0;                              // number of block rows of the last factorisation
   bool upper_c = false;                   // every C_k upper triangular (the solves skip its zeros)
 };

@@ -81,5 +81,56 @@ TEST(Rollout, NoneWhenEnclosed) {
   EXPECT_FALSE(best_feasible_rollout(p, r, /*escape=*/true));
 }
 
+// Evasion: risk circles all round make every candidate infeasible, and a seen mover crosses the
+// robot's spot: (0, −3) moving +y at 1.5 m/s with radius 0.5 reaches the origin at t = 2 s, so a
+// robot that stops where it is has margin 0 − 0.5 = −0.5 against it (at s(8), 2 s in). The
+// evasion takes the candidate with the best margin against the mover alone, which clears it,
+// though it enters a risk circle; without the mover nothing is taken (the enclosure stands).
+TEST(Rollout, EvadesASeenMoverWhenNoCandidateIsFeasible) {
+  solver::ProblemSpec p = straight_problem();
+  p.horizon = 12;
+  p.dt = 0.25;
+  p.v_ref = 1.6;
+  p.branches[0].guidance = Eigen::Vector2d(5.0, 0.0);
+  solver::MovingCircle mover;
+  mover.c0 = Eigen::Vector2d(0.0, -3.0);
+  mover.vel = Eigen::Vector2d(0.0, 1.5);
+  mover.r = 0.5;
+  ASSERT_TRUE(p.branches[0].add_obstacle(mover).ok());
+  solver::ProblemSpec ring = p;  // the mover and the ring of risk circles
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 16;
+    ASSERT_TRUE(ring.branches[0].add_risk(Eigen::Vector2d(0.9 * std::cos(a), 0.9 * std::sin(a)), 0.35).ok());
+  }
+  const std::vector<solver::Input> stop(12, solver::Input(0.0, 0.0));
+  EXPECT_NEAR(rollout_margin(p, stop), -0.5, 1e-12);
+  Rollout r;
+  ASSERT_TRUE(best_feasible_rollout(ring, r));
+  ASSERT_EQ(r.inputs.size(), 12u);
+  EXPECT_GT(rollout_margin(p, r.inputs), 0.0);     // clear of the mover
+  EXPECT_LT(rollout_margin(ring, r.inputs), 0.0);  // through a risk circle
+  // The ring alone (no mover): the stop keeps every circle, so there is nothing to evade.
+  solver::ProblemSpec only_ring = ring;
+  only_ring.branches[0] = solver::BranchSpec{};
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 16;
+    ASSERT_TRUE(only_ring.branches[0].add_risk(Eigen::Vector2d(0.9 * std::cos(a), 0.9 * std::sin(a)), 0.35).ok());
+  }
+  EXPECT_FALSE(best_feasible_rollout(only_ring, r));
+  // Static blocks all round instead, 0.15 m from the robot's centre: every candidate moves at
+  // least 0.3 m (three steps of 0.1 m before it brakes) and so touches one, and evading the mover
+  // never means driving into a block, so the robot stops.
+  solver::ProblemSpec blocks = p;
+  for (int i = 0; i < 16; ++i) {
+    solver::MovingCircle c;
+    const double a = 2.0 * 3.141592653589793 * i / 16;
+    c.c0 = Eigen::Vector2d(0.45 * std::cos(a), 0.45 * std::sin(a));
+    c.r = 0.3;
+    ASSERT_TRUE(blocks.branches[0].add_obstacle(c).ok());
+  }
+  EXPECT_FALSE(best_feasible_rollout(blocks, r));
+  EXPECT_FALSE(best_feasible_rollout(blocks, r, /*escape=*/true));
+}
+
 }  // namespace
 }  // namespace occnav::branch

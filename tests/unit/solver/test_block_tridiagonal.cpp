@@ -45,6 +45,12 @@ TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
     BlockTridiagonalFactor f;
     ASSERT_TRUE(factor_block_tridiagonal(d.data(), e.data(), n, damping, f));
     EXPECT_EQ(f.upper_c, n == 1) << "dense sub-diagonal blocks: the general path";
+    // Each stored inverse is lower triangular and inverts its factor.
+    for (int k = 0; k < n; ++k) {
+      EXPECT_LT((f.l_inv[k] * f.l[k] - StageMat::Identity()).cwiseAbs().maxCoeff(), 1e-12) << "stage " << k;
+      for (int i = 0; i < 5; ++i)
+        for (int j = i + 1; j < 5; ++j) EXPECT_EQ(f.l_inv[k](i, j), 0.0);
+    }
     solve_block_tridiagonal(f, b.data(), x.data());
 
     Eigen::VectorXd rhs(5 * n);
