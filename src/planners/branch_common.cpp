@@ -35,14 +35,14 @@ ParamDecl warm_start_shift_param() {
           "steps the previous solution is shifted; -1: control period / dt (fractional: interpolated)"};
 }
 
-std::vector<ParamDecl> scope_params(const std::string& guidance_note) {
+std::vector<ParamDecl> scope_params(const std::string& guidance_note, const std::string& plan_point) {
   using K = ParamKind;
   return {
       {"safety_margin", K::kNumber, 0.1, "m", 0.0, 5.0, {}, "added to every keep-out radius beyond the robot's own"},
       {"footprint", K::kChoice, std::string("capsule"), "", 0, 0, {"capsule", "circle"},
        "the robot in the keep-out constraints: capsule (axis segment of its length swept by half its width) or "
        "circle (its bounding circle, paper)"},
-      {"plan_point", K::kChoice, std::string("rear_axle"), "", 0, 0, {"rear_axle", "centre"},
+      {"plan_point", K::kChoice, plan_point, "", 0, 0, {"rear_axle", "centre"},
        "the point the solver's unicycle model moves: the car's rear axle (it moves exactly so) or its footprint "
        "centre (paper; it also slides sideways in turns, so plans cut the inside of turns)"},
       {"obstacle_range", K::kNumber, 15.0, "m", 0.1, 1000.0, {}, "visible obstacles farther than this from the robot are left out"},

@@ -136,7 +136,11 @@ std::vector<ParamDecl> control_tree_params() {
       {"al_tol", K::kNumber, 1e-2, "", 0.0, big, {}, "constraint violation ending the augmented-Lagrangian rounds (original: 1e-2)"},
       branch::warm_start_shift_param(),
   });
-  append(branch::scope_params(" (as cmpc)"));  // safety distances and scope (as cmpc)
+  // Safety distances and scope (as cmpc), but planned at the footprint centre by default: with
+  // the rear axle the baseline collided in 34 of the 100 crossing scenes of Table I instead of 22
+  // (a suite of the 100 with planner_params {control-tree: {plan_point: ...}}), not traced
+  // further; it is a parameter, so both can be run.
+  append(branch::scope_params(" (as cmpc)", "centre"));
   return d;
 }
 

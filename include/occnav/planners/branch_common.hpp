@@ -34,9 +34,9 @@ std::vector<ParamDecl> cost_params();
 ParamDecl rho_input_param();
 // warm_start_shift.
 ParamDecl warm_start_shift_param();
-// safety_margin, footprint, plan_point, obstacle_range, guidance_samples (`guidance_note`, e.g.
-// " (as cmpc)", ends its help).
-std::vector<ParamDecl> scope_params(const std::string& guidance_note = "");
+// safety_margin, footprint, plan_point (default `plan_point`), obstacle_range, guidance_samples
+// (`guidance_note`, e.g. " (as cmpc)", ends its help).
+std::vector<ParamDecl> scope_params(const std::string& guidance_note = "", const std::string& plan_point = "rear_axle");
 
 // The values of the parameters above, read once.
 struct SharedOptions {
