@@ -56,6 +56,33 @@ void speed_profile(double v0, double v_c, double a_dt, int move, int n, std::vec
   }
 }
 
+// Calls visit() for every candidate of the header's set, in a fixed order, with its inputs in
+// `trial` and its states s(1) … s(N) in `states`.
+template <class Visit>
+void for_each_candidate(const solver::ProblemSpec& p, double v0, double v_ref, double a_dt, std::vector<double>& speeds,
+                        std::vector<solver::Input>& trial, std::vector<solver::State>& states, Visit&& visit) {
+  const int n = p.horizon;
+  const double kmax = p.limits.kappa_max;
+  trial.resize(static_cast<std::size_t>(n));
+  for (const double frac : {0.5, 0.25}) {
+    const double v_c = std::max(p.limits.v_min, frac * v_ref);
+    for (const int move : {n / 2, n / 4}) {
+      if (move < 1) continue;
+      speed_profile(v0, v_c, a_dt, move, n, speeds);
+      for (int ia = -4; ia <= 4; ++ia)
+        for (int ib = -4; ib <= 4; ++ib) {
+          const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
+          for (int k = 0; k < n; ++k) {
+            const double vk = speeds[static_cast<std::size_t>(k)];
+            trial[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
+          }
+          positions(p, trial, states);
+          visit();
+        }
+    }
+  }
+}
+
 }  // namespace
 
 double rollout_margin(const solver::ProblemSpec& p, const std::vector<solver::Input>& u) {
@@ -68,7 +95,6 @@ bool RolloutSearch::best(const solver::ProblemSpec& p, bool allow_escape, Rollou
   const int n = p.horizon;
   if (n <= 1 || p.n_branches <= 0) return false;
   const Eigen::Vector2d g = p.branches[0].guidance;
-  const double kmax = p.limits.kappa_max;
   // |Δv| per step: the problem's bound, or (none given) a stop from v_max within 4 steps.
   const double a_dt = p.limits.a_max > 0.0 ? p.limits.a_max * p.dt : 0.25 * p.limits.v_max;
   const double v0 = std::clamp(p.u_prev(0), p.limits.v_min, p.limits.v_max);
@@ -77,40 +103,25 @@ bool RolloutSearch::best(const solver::ProblemSpec& p, bool allow_escape, Rollou
   double best_end = (p.s0.head<2>() - g).norm() - 1e-3, best_margin = 0.0;
   bool progress = false, escape = false;
   double escape_end = 0.0;
-  trial_.resize(static_cast<std::size_t>(n));
-  for (const double frac : {0.5, 0.25}) {
-    const double v_c = std::max(p.limits.v_min, frac * v_ref);
-    for (const int move : {n / 2, n / 4}) {
-      if (move < 1) continue;
-      speed_profile(v0, v_c, a_dt, move, n, speeds_);
-      for (int ia = -4; ia <= 4; ++ia)
-        for (int ib = -4; ib <= 4; ++ib) {
-          const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
-          for (int k = 0; k < n; ++k) {
-            const double vk = speeds_[static_cast<std::size_t>(k)];
-            trial_[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
-          }
-          positions(p, trial_, positions_);
-          const double end = (positions_.back().head<2>() - g).norm();
-          const bool may_progress = end < best_end;
-          const bool may_escape = allow_escape && !progress;
-          if (!may_progress && !may_escape) continue;
-          const double margin = margin_of(p, positions_, trial_);
-          if (margin < 0.0) continue;  // violates eq. (Gobs) or (Grisk)
-          if (may_progress) {
-            best_end = end;
-            progress = true;
-            out.inputs = trial_;
-            out.end_distance = end;
-          } else if (margin > best_margin) {
-            best_margin = margin;
-            escape = true;
-            escape_ = trial_;
-            escape_end = end;
-          }
-        }
+  for_each_candidate(p, v0, v_ref, a_dt, speeds_, trial_, positions_, [&] {
+    const double end = (positions_.back().head<2>() - g).norm();
+    const bool may_progress = end < best_end;
+    const bool may_escape = allow_escape && !progress;
+    if (!may_progress && !may_escape) return;
+    const double margin = margin_of(p, positions_, trial_);
+    if (margin < 0.0) return;  // violates eq. (Gobs) or (Grisk)
+    if (may_progress) {
+      best_end = end;
+      progress = true;
+      out.inputs = trial_;
+      out.end_distance = end;
+    } else if (margin > best_margin) {
+      best_margin = margin;
+      escape = true;
+      escape_ = trial_;
+      escape_end = end;
     }
-  }
+  });
   if (progress) return true;
   if (escape) {
     out.inputs = escape_;
@@ -124,6 +135,7 @@ bool RolloutSearch::evade(const solver::ProblemSpec& p, double a_dt, double v0, 
   const int n = p.horizon;
   const Eigen::Vector2d g = p.branches[0].guidance;
   // Braking to a stop straight ahead, what the planner does otherwise.
+  trial_.resize(static_cast<std::size_t>(n));
   speed_profile(v0, 0.0, a_dt, 0, n, speeds_);
   for (int k = 0; k < n; ++k) trial_[static_cast<std::size_t>(k)] = solver::Input(speeds_[static_cast<std::size_t>(k)], 0.0);
   positions(p, trial_, positions_);
@@ -134,30 +146,15 @@ bool RolloutSearch::evade(const solver::ProblemSpec& p, double a_dt, double v0, 
   // block.
   double best = stand;
   bool found = false;
-  const double kmax = p.limits.kappa_max;
-  for (const double frac : {0.5, 0.25}) {
-    const double v_c = std::max(p.limits.v_min, frac * v_ref);
-    for (const int move : {n / 2, n / 4}) {
-      if (move < 1) continue;
-      speed_profile(v0, v_c, a_dt, move, n, speeds_);
-      for (int ia = -4; ia <= 4; ++ia)
-        for (int ib = -4; ib <= 4; ++ib) {
-          const double ka = 0.25 * ia * kmax, kb = 0.25 * ib * kmax;
-          for (int k = 0; k < n; ++k) {
-            const double vk = speeds_[static_cast<std::size_t>(k)];
-            trial_[static_cast<std::size_t>(k)] = solver::Input(vk, (2 * k < move ? ka : kb) * vk);
-          }
-          positions(p, trial_, positions_);
-          const double m = margin_of(p, positions_, trial_, true);
-          if (m > best && margin_of(p, positions_, trial_, true, true) >= 0.0) {
-            best = m;
-            found = true;
-            escape_ = trial_;
-            out.end_distance = (positions_.back().head<2>() - g).norm();
-          }
-        }
+  for_each_candidate(p, v0, v_ref, a_dt, speeds_, trial_, positions_, [&] {
+    const double m = margin_of(p, positions_, trial_, true);
+    if (m > best && margin_of(p, positions_, trial_, true, true) >= 0.0) {
+      best = m;
+      found = true;
+      escape_ = trial_;
+      out.end_distance = (positions_.back().head<2>() - g).norm();
     }
-  }
+  });
   if (!found) return false;
   out.inputs = escape_;
   return true;
