@@ -19,6 +19,23 @@ solver::ProblemSpec straight_problem() {
   return p;
 }
 
+// 16 circles of radius r with centres on a circle of `radius` about the origin, as obstacles or
+// as risk circles.
+void add_ring(solver::BranchSpec& b, double radius, double r, bool risk) {
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 16;
+    const Eigen::Vector2d c(radius * std::cos(a), radius * std::sin(a));
+    if (risk) {
+      ASSERT_TRUE(b.add_risk(c, r).ok());
+    } else {
+      solver::MovingCircle m;
+      m.c0 = c;
+      m.r = r;
+      ASSERT_TRUE(b.add_obstacle(m).ok());
+    }
+  }
+}
+
 TEST(Rollout, MarginOfAStraightRunAgainstACircle) {
   solver::ProblemSpec p = straight_problem();
   solver::MovingCircle c;
@@ -69,13 +86,7 @@ TEST(Rollout, NoneWhenEnclosed) {
   p.horizon = 8;
   p.branches[0].guidance = Eigen::Vector2d(5.0, 0.0);
   // A ring of discs 0.3 m around the robot: every moving candidate enters one.
-  for (int i = 0; i < 16; ++i) {
-    solver::MovingCircle c;
-    const double a = 2.0 * 3.141592653589793 * i / 16;
-    c.c0 = Eigen::Vector2d(0.6 * std::cos(a), 0.6 * std::sin(a));
-    c.r = 0.3;
-    ASSERT_TRUE(p.branches[0].add_obstacle(c).ok());
-  }
+  add_ring(p.branches[0], 0.6, 0.3, false);
   Rollout r;
   EXPECT_FALSE(best_feasible_rollout(p, r));
   EXPECT_FALSE(best_feasible_rollout(p, r, /*escape=*/true));
@@ -98,10 +109,7 @@ TEST(Rollout, EvadesASeenMoverWhenNoCandidateIsFeasible) {
   mover.r = 0.5;
   ASSERT_TRUE(p.branches[0].add_obstacle(mover).ok());
   solver::ProblemSpec ring = p;  // the mover and the ring of risk circles
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * 3.141592653589793 * i / 16;
-    ASSERT_TRUE(ring.branches[0].add_risk(Eigen::Vector2d(0.9 * std::cos(a), 0.9 * std::sin(a)), 0.35).ok());
-  }
+  add_ring(ring.branches[0], 0.9, 0.35, true);
   const std::vector<solver::Input> stop(12, solver::Input(0.0, 0.0));
   EXPECT_NEAR(rollout_margin(p, stop), -0.5, 1e-12);
   Rollout r;
@@ -112,22 +120,13 @@ TEST(Rollout, EvadesASeenMoverWhenNoCandidateIsFeasible) {
   // The ring alone (no mover): the stop keeps every circle, so there is nothing to evade.
   solver::ProblemSpec only_ring = ring;
   only_ring.branches[0] = solver::BranchSpec{};
-  for (int i = 0; i < 16; ++i) {
-    const double a = 2.0 * 3.141592653589793 * i / 16;
-    ASSERT_TRUE(only_ring.branches[0].add_risk(Eigen::Vector2d(0.9 * std::cos(a), 0.9 * std::sin(a)), 0.35).ok());
-  }
+  add_ring(only_ring.branches[0], 0.9, 0.35, true);
   EXPECT_FALSE(best_feasible_rollout(only_ring, r));
   // Static blocks all round instead, 0.15 m from the robot's centre: every candidate moves at
   // least 0.3 m (three steps of 0.1 m before it brakes) and so touches one, and evading the mover
   // never means driving into a block, so the robot stops.
   solver::ProblemSpec blocks = p;
-  for (int i = 0; i < 16; ++i) {
-    solver::MovingCircle c;
-    const double a = 2.0 * 3.141592653589793 * i / 16;
-    c.c0 = Eigen::Vector2d(0.45 * std::cos(a), 0.45 * std::sin(a));
-    c.r = 0.3;
-    ASSERT_TRUE(blocks.branches[0].add_obstacle(c).ok());
-  }
+  add_ring(blocks.branches[0], 0.45, 0.3, false);
   EXPECT_FALSE(best_feasible_rollout(blocks, r));
   EXPECT_FALSE(best_feasible_rollout(blocks, r, /*escape=*/true));
 }
