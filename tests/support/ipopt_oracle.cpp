@@ -179,7 +179,8 @@ void CmpcNlp::constraints(const double* x, double* g) const {
       case RowKind::kCircle: {  // eqs. (Gobs), (Grisk): r(k+1)² − ‖p − c(k+1)‖²
         const solver::MovingCircle& c = p_.branches[z].circles[row.component];
         const Eigen::Vector2d ck = c.centre_at(k + 1, dt);
-        const double rk = c.radius_at(k + 1, dt);
+        // A braking region's radius grows with the speed driven into the state (stage k's v).
+        const double rk = c.radius_at(k + 1, dt, xk[kIv]);
         double sigma = 0.0;
         const Eigen::Vector2d q =
             c.body_point(Eigen::Vector2d(xk[kIpx], xk[kIpy]), std::cos(xk[kItheta]), std::sin(xk[kItheta]), ck, &sigma);
@@ -241,6 +242,9 @@ void CmpcNlp::walk_jacobian(const double* x, Emit&& emit) const {
         emit(r, index(z, k, kIpx), -2.0 * dq.x());
         emit(r, index(z, k, kIpy), -2.0 * dq.y());
         emit(r, index(z, k, kItheta), -2.0 * sigma * (-s * dq.x() + c * dq.y()));
+        // ∂(r(v)²)/∂v = 2·r·r'(v) for a speed-dependent radius (emitted at any v: the pattern).
+        if (ci.speed_dependent())
+          emit(r, index(z, k, kIv), 2.0 * ci.radius_at(k + 1, dt, xk[kIv]) * ci.radius_speed_slope(xk[kIv]));
         break;
       }
       case RowKind::kCurvature:
@@ -332,6 +336,12 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
           values[hess_slot(z, k, 6)] -= lam * 2.0 * sigma * c;
           values[hess_slot(z, k, kItheta)] += lam * (-2.0 * sigma * sigma + 2.0 * sigma * dq.dot(h));
         }
+      }
+      // r(v)² of a speed-dependent radius: ∂²/∂v² = 2·(r'² + r·r''), r'' = 2·speed_gain2 (v > 0).
+      const double v = x[index(z, k, kIv)];
+      if (ci.speed_dependent() && v > 0.0) {
+        const double rk = ci.radius_at(k + 1, dt, v), rp = ci.radius_speed_slope(v);
+        values[hess_slot(z, k, kIv)] += lam * 2.0 * (rp * rp + rk * 2.0 * ci.speed_gain2);
       }
     }
   }

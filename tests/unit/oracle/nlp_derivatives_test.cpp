@@ -22,8 +22,10 @@ using Dense = std::vector<std::vector<double>>;
 // Two branches, N = 6, a moving obstacle and a static one in both, risk circles in branch 1,
 // consensus on states and inputs over 3 stages, acceleration rows on. With `capsule` > 0 every
 // circle keeps out a robot axis segment of that half-length (MovingCircle::body_half_length),
-// its midpoint `offset` ahead of the state point (body_offset: a car planned at its rear axle).
-solver::ProblemSpec small_problem(double capsule = 0.0, double offset = 0.0) {
+// its midpoint `offset` ahead of the state point (body_offset: a car planned at its rear axle);
+// with `speed` the risk circles are braking regions, their radius growing with the speed driven
+// into the state (MovingCircle::speed_gain, speed_gain2).
+solver::ProblemSpec small_problem(double capsule = 0.0, double offset = 0.0, bool speed = false) {
   solver::ProblemSpec p;
   p.horizon = 6;
   p.dt = 0.25;
@@ -46,6 +48,10 @@ solver::ProblemSpec small_problem(double capsule = 0.0, double offset = 0.0) {
     for (int j = 0; j < b.n_circles(); ++j) {
       b.circles[j].body_half_length = capsule;
       b.circles[j].body_offset = offset;
+      if (speed && j >= b.n_obstacles) {
+        b.circles[j].speed_gain = 0.35;
+        b.circles[j].speed_gain2 = 0.125;
+      }
     }
   }
   return p;
@@ -53,9 +59,13 @@ solver::ProblemSpec small_problem(double capsule = 0.0, double offset = 0.0) {
 
 // The capsule half-length of each derivative test: the paper's point robot, and an axis long
 // enough that the nearest axis point is inside the segment for some rows and at an end for others.
-// (half-length, offset): the paper's point robot, a centred axis, and one a quarter metre ahead
-// of the state point.
-constexpr std::pair<double, double> kCapsules[] = {{0.0, 0.0}, {0.6, 0.0}, {0.6, 0.25}};
+// (half-length, offset, braking regions): the paper's point robot, a centred axis, one a quarter
+// metre ahead of the state point, and that one against speed-dependent risk circles.
+struct Body {
+  double capsule, offset;
+  bool speed;
+};
+constexpr Body kCapsules[] = {{0.0, 0.0, false}, {0.6, 0.0, false}, {0.6, 0.25, false}, {0.6, 0.25, true}};
 
 // A generic point near the cold start (inputs and states perturbed, so no term vanishes).
 std::vector<double> test_point(const CmpcNlp& nlp, unsigned seed) {
@@ -112,8 +122,8 @@ TEST(CmpcNlp, ObjectiveIsTheWeightedBranchCost) {
 }
 
 TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
-  for (const auto& [capsule, offset] : kCapsules) {
-  const CmpcNlp nlp(small_problem(capsule, offset));
+  for (const auto& [capsule, offset, speed] : kCapsules) {
+  const CmpcNlp nlp(small_problem(capsule, offset, speed));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   for (unsigned seed : {5u, 6u}) {
     const std::vector<double> x = test_point(nlp, seed);
@@ -136,9 +146,10 @@ TEST(CmpcNlp, ConstraintJacobianMatchesFiniteDifferences) {
 // ∇²(objective) and ∇²(row r) one at a time: obj_factor/λ picks the term, the finite difference
 // is taken on the exact gradient (objective) or the exact Jacobian row (constraints).
 TEST(CmpcNlp, LagrangianHessianMatchesFiniteDifferencesTermByTerm) {
-  for (const auto& [capsule, offset] : kCapsules) {
-  SCOPED_TRACE("capsule half-length " + std::to_string(capsule) + ", offset " + std::to_string(offset));
-  const CmpcNlp nlp(small_problem(capsule, offset));
+  for (const auto& [capsule, offset, speed] : kCapsules) {
+  SCOPED_TRACE("capsule half-length " + std::to_string(capsule) + ", offset " + std::to_string(offset) +
+               (speed ? ", braking regions" : ""));
+  const CmpcNlp nlp(small_problem(capsule, offset, speed));
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   const std::vector<double> x = test_point(nlp, 7);
   if (capsule > 0.0) {
