@@ -33,6 +33,14 @@ TEST(PlannerPreset, PaperLiteralSetsThePrintedValuesAndKeepsTheRest) {
     EXPECT_EQ(std::get<double>(preset.at("rho_risk")), 1.0);
     EXPECT_EQ(std::get<double>(preset.at("rho_cons_growth")), 1.0);
     EXPECT_EQ(std::get<std::string>(preset.at("risk_model")), "paper");
+    // The paper's tangent-point centres, visible obstacles only, the robot a circle at its centre
+    // (our defaults differ in each).
+    EXPECT_EQ(std::get<double>(preset.at("risk_hiding_room")), 0.0);
+    EXPECT_EQ(std::get<double>(preset.at("remember_obstacles")), 0.0);
+    EXPECT_EQ(std::get<std::string>(preset.at("plan_point")), "centre");
+    EXPECT_EQ(std::get<std::string>(preset.at("footprint")), "circle");
+    EXPECT_EQ(std::get<std::string>(plain.at("plan_point")), "rear_axle");
+    EXPECT_EQ(std::get<double>(plain.at("risk_hiding_room")), 1.0);
     EXPECT_EQ(std::get<double>(preset.at("feasibility_tol")), 1e6);
     // Every key the preset does not name keeps the plain planner's default.
     for (const auto& [key, value] : plain) {
