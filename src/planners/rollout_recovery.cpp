@@ -144,7 +144,7 @@ bool RolloutSearch::evade(const solver::ProblemSpec& p, double a_dt, double v0, 
   // A candidate is taken only if it keeps clear of every static obstacle (margin ≥ 0) and does
   // better than the stop against the visible obstacles: evading a mover never means driving into a
   // block.
-  double best = stand;
+  double best = stand, best_end = 0.0;
   bool found = false;
   for_each_candidate(p, v0, v_ref, a_dt, speeds_, trial_, positions_, [&] {
     const double m = margin_of(p, positions_, trial_, true);
@@ -152,11 +152,12 @@ bool RolloutSearch::evade(const solver::ProblemSpec& p, double a_dt, double v0, 
       best = m;
       found = true;
       escape_ = trial_;
-      out.end_distance = (positions_.back().head<2>() - g).norm();
+      best_end = (positions_.back().head<2>() - g).norm();
     }
   });
-  if (!found) return false;
+  if (!found) return false;  // `out` untouched
   out.inputs = escape_;
+  out.end_distance = best_end;
   return true;
 }
 

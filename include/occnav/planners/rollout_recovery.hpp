@@ -22,9 +22,11 @@
 // Evasion: when no candidate keeps every circle and even braking to a stop straight ahead runs
 // into a visible obstacle's predicted path (a mover crossing towards the robot: eq. Gobs violated
 // by the stop), the candidate that keeps the largest margin against the visible obstacles alone
-// is taken, if it beats the stop against them and keeps clear of every static one. A real obstacle on a collision course outranks the risk
-// circles, which stand for obstacles that may not exist (measured on corridor seeds 10 and 48:
-// cmpc0 stood in failed solves while a seen mover drove into it).
+// is taken, if it beats the stop against them and keeps clear of every static one. A real
+// obstacle on a collision course outranks the risk circles, which stand for obstacles that may
+// not exist (measured on corridor seeds 10 and 48: cmpc0 stood in failed solves while a seen
+// mover drove into it). The stop compared against is straight ahead; the braking fallback keeps
+// the last plan's curvature, so the comparison is with the simplest stop, not the executed one.
 #pragma once
 
 #include <vector>
