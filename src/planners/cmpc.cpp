@@ -99,6 +99,16 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"remember_obstacles", K::kBool, 1.0, "", 0, 1, {},
        "remember static obstacles seen in the last memory_time seconds while out of view (false: the paper's visible-only input; README, Robustness)"},
       {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
+      {"blind_points", K::kInteger, 0.0, "", 0, 8, {},
+       "risk circles at the nearest never-seen space hidden behind obstacles and now out of the field of view, where "
+       "a hidden obstacle is not seen when it leaves (0: the paper's shadows of visible occluders only; seen_space.hpp, "
+       "README, Robustness)"},
+      {"blind_remembered", K::kInteger, 0.0, "", 0, 8, {},
+       "risk circles (reachable sets) around the nearest remembered obstacles of a mover's size out of the field of "
+       "view, which may start to move unseen (0: remembered obstacles stay static; seen_space.hpp)"},
+      {"blind_model", K::kChoice, std::string("reaction"), "", 0, 0, {"reaction", "reachable", "risk_model"},
+       "circles of blind_points: reachable sets growing at v_obs,max for at most T_r = control period + "
+       "v_ref/max_decel (reaction), without that bound (reachable), or as risk_model (risk_regions.hpp)"},
   });
   append(branch::scope_params());  // safety distances and scope
   return d;
@@ -153,6 +163,12 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   relax_after_ = p.integer("recovery_relax_after");
   relax_levels_ = p.integer("recovery_relax_levels");
   risk_params_.sigma = p.number("risk_sigma");
+  risk_params_.blind_reachable = p.choice("blind_model") != "risk_model";
+  blind_reaction_ = p.choice("blind_model") == "reaction";
+  SeenSpaceParams sp;
+  sp.points = p.integer("blind_points");
+  sp.remembered_points = p.integer("blind_remembered");
+  seen_ = SeenSpace(sp);
   risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, shared_.safety_margin + 0.05);
 
   solver::SolverOptions& o = solver_.options();
@@ -182,6 +198,7 @@ void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   solver_.reset();
   fallback_.reset();
   reverse_.reset();
+  seen_.clear();
   failures_ = 0;
   successes_ = 0;
   held_ = 0;
@@ -246,6 +263,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
   // brake to a stop from the reference speed.
   risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
+  risk_params_.blind_reaction_time = blind_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
   risk_params_.braking_delay = obs.control_period;
   risk_params_.braking_decel = robot.max_decel;
   // The containment rule measures from the observed pose, the footprint centre (offset 0); the
@@ -259,6 +277,8 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
 
   // Occluded regions of the nearest occluders (eq. occluded region), shared by every branch.
   select_risk_regions(obs, risk_params_, regions_);
+  // Never-seen space outside the field of view (ours; seen_space.hpp), shared likewise.
+  seen_.blind_points(obs, blind_);
 
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
@@ -273,6 +293,7 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
     branch_risk_[z].clear();
     const double vobs = branch_vobs_[z] * vobs_scale;
     if (vobs > 0.0 && !regions_.empty()) compute_risk_regions(obs, regions_, vobs, risk_params_, branch_risk_[z]);
+    if (vobs > 0.0 && !blind_.empty()) compute_blind_risk_regions(obs, blind_, vobs, risk_params_, branch_risk_[z]);
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
     solver::InputCheck added = branch::add_visible_obstacles(obs, obstacle_order_, body, shared_.safety_margin,
@@ -290,9 +311,12 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
         c.growth = rc.growth;
       }
       branch::fit_to_body(body, shared_.safety_margin, c);
-      // Identity: the occluder piece of its region, the tangent line and i of eq. (centers).
-      c.id = branch::circle_id(branch::CircleKind::kRisk, rc.obstacle_id,
-                               (static_cast<std::int64_t>(regions_[rc.region].piece) << 12) | (rc.line << 11) | (rc.index & 0x7FF));
+      // Identity: the occluder piece of its region, the tangent line and i of eq. (centers); a
+      // blind point's cell.
+      c.id = rc.region < 0 ? branch::circle_id(branch::CircleKind::kBlind, static_cast<int>(rc.blind_key), 0)
+                           : branch::circle_id(branch::CircleKind::kRisk, rc.obstacle_id,
+                                               (static_cast<std::int64_t>(regions_[rc.region].piece) << 12) |
+                                                   (rc.line << 11) | (rc.index & 0x7FF));
       added = b.add_risk(c);
     }
     if (!added.ok()) return added;
@@ -331,6 +355,11 @@ void CmpcPlanner::fill_plan(const Observation& obs, const solver::SolveReport& r
 void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   // Guidance point for the horizon end (C_guide), seeded per step for determinism.
   const GuidanceResult guide = guidance_.plan(obs, derive_seed(obs.seed, static_cast<std::uint64_t>(obs.step)));
+  // What the sensor has seen so far (blind hiding points; seen_space.hpp).
+  if (seen_.params().points > 0) {
+    if (obs.step == 0) seen_.clear();
+    seen_.update(obs);
+  }
   out.guidance_path = guidance_.path();
   out.guidance_point = guide.point;
 

@@ -7,7 +7,7 @@ const std::vector<PlannerPreset>& planner_presets() {
   static const std::vector<PlannerPreset> presets = {
       {"paper-literal",
        "every solver value and rule as printed in the paper (penalties 1, fixed rho_cons, its stopping rule only, "
-       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only)",
+       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only, no blind points)",
        {"mpc-best", "mpc-worst", "cmpc0", "cmpc"},
        {
            {"rho_kin", "1"},
@@ -22,6 +22,8 @@ const std::vector<PlannerPreset>& planner_presets() {
            {"risk_model", "paper"},
            {"risk_hiding_room", "false"},
            {"remember_obstacles", "false"},
+           {"blind_points", "0"},
+           {"blind_remembered", "0"},
            {"recovery_iterations", "0"},
            {"recovery_rollout", "false"},
            {"footprint", "circle"},

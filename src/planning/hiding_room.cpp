@@ -49,25 +49,31 @@ double hiding_clearance(const std::vector<VisibleObstacle>& obstacles, Vec2 p) {
   return best;
 }
 
-double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
-                        double from, double until) {
-  const Vec2 o = region.apex, d = region.room_dir[j];
-  double stop = until;
+double ray_obstacle_entry(Vec2 o, Vec2 d, const VisibleObstacle& ob, double from, double until) {
   double t0 = 0.0, t1 = 0.0;
-  for (const VisibleObstacle& ob : obstacles) {
-    if (ob.parts.empty()) {
-      line_box_interval(o, d, ob.box, t0, t1);
-      stop = first_entry(t0, t1, from, stop);
-      continue;
-    }
-    for (const ObstaclePart& part : ob.parts) {
-      if (part.kind == ObstaclePart::Kind::kBox) line_box_interval(o, d, part.box, t0, t1);
-      else if (part.kind == ObstaclePart::Kind::kCircle) ray_circle(part.box.c, part.bound_r, o, d, t0, t1);
-      else continue;
-      stop = first_entry(t0, t1, from, stop);
-    }
+  if (ob.parts.empty()) {
+    line_box_interval(o, d, ob.box, t0, t1);
+    return first_entry(t0, t1, from, until);
+  }
+  double stop = until;
+  for (const ObstaclePart& part : ob.parts) {
+    if (part.kind == ObstaclePart::Kind::kBox) line_box_interval(o, d, part.box, t0, t1);
+    else if (part.kind == ObstaclePart::Kind::kCircle) ray_circle(part.box.c, part.bound_r, o, d, t0, t1);
+    else continue;
+    stop = first_entry(t0, t1, from, stop);
   }
   return stop;
+}
+
+double ray_obstacle_entry(Vec2 o, Vec2 d, const std::vector<VisibleObstacle>& obstacles, double from, double until) {
+  double stop = until;
+  for (const VisibleObstacle& ob : obstacles) stop = ray_obstacle_entry(o, d, ob, from, stop);
+  return stop;
+}
+
+double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
+                        double from, double until) {
+  return ray_obstacle_entry(region.apex, region.room_dir[j], obstacles, from, until);
 }
 
 double next_hiding_point(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,

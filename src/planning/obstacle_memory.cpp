@@ -53,7 +53,10 @@ const Observation& ObstacleMemory::augment(const Observation& obs, Observation& 
     return std::any_of(obs.obstacles.begin(), obs.obstacles.end(), [&](const VisibleObstacle& o) { return o.id == e.last.id; });
   };
   for (const Entry& e : entries_)
-    if (!in_view(e)) out.obstacles.push_back(e.last);
+    if (!in_view(e)) {
+      out.obstacles.push_back(e.last);
+      out.obstacles.back().remembered = true;
+    }
   for (const Entry& e : tracks_) {
     if (in_view(e)) continue;
     // Constant velocity from where it was last seen.

@@ -130,6 +130,57 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
   }
 }
 
+void compute_blind_risk_regions(const Observation& obs, const std::vector<BlindPoint>& points, double v_obs_max,
+                                const RiskRegionParams& params, std::vector<RiskCircle>& out) {
+  if (!(v_obs_max > 0.0)) return;
+  const double r_robot = obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0;
+  const double keep_clear = r_robot + params.containment_clearance;
+  const double r_default = 0.5 * norm(obs.default_obstacle_size);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double r_h = points[i].radius > 0.0 ? points[i].radius : r_default;
+    RiskCircle rc;
+    rc.region = -1;
+    rc.index = static_cast<int>(i);
+    rc.blind_key = points[i].key;
+    rc.circle.c = points[i].p;
+    const double dist = distance(rc.circle.c, obs.pose.p);
+    rc.paper_radius = risk_radius(dist, obs.v, v_obs_max, r_h, params);
+    const double a = std::max(params.braking_decel, 1e-6);
+    const bool remembered = points[i].key >= kRememberedKey;
+    // A remembered obstacle out of view is not seen if it starts: a reachable set, never bounded.
+    const bool braking = params.braking && !params.blind_reachable && !remembered;
+    double r = braking ? r_h + v_obs_max * params.braking_delay : rc.paper_radius;
+    if (r > params.r_max) {
+      r = params.r_max;
+      rc.capped = true;
+    }
+    if (!braking && !remembered && params.blind_reaction_time > 0.0 && r > r_h + v_obs_max * params.blind_reaction_time) {
+      r = r_h + v_obs_max * params.blind_reaction_time;
+      rc.reaction_bounded = true;
+    }
+    const double r_allowed = params.body.radius > 0.0
+                                 ? params.body.distance(obs.pose, rc.circle.c) - params.containment_clearance
+                                 : dist - keep_clear;
+    if (r > r_allowed) {
+      r = r_allowed;
+      rc.shrunk = true;
+    }
+    if (r < params.min_radius) continue;
+    rc.circle.r = r;
+    if (braking) {
+      rc.r_start = r;
+      rc.speed_gain = v_obs_max / a + params.braking_delay;
+      rc.speed_gain2 = 1.0 / (2.0 * a);
+    } else if (params.reachable || params.blind_reachable) {
+      rc.r_start = std::min(r_h, r);
+      rc.growth = v_obs_max;
+    } else {
+      rc.r_start = r;
+    }
+    out.push_back(rc);
+  }
+}
+
 void select_risk_regions(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& out) {
   if (!params.hiding_room) {
     select_occluded_regions(obs, params.regions, out);

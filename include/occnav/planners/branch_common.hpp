@@ -80,7 +80,7 @@ SharedOptions read_shared_options(const ParamSet& p);
 // multipliers): the kind of circle, the obstacle it comes from (VisibleObstacle::id, or a
 // hypothesis index) and the piece of it (cover circle, or region piece, line and index). −1
 // when obstacle < 0 (no identity). obstacle < 2³¹, piece < 2²⁴.
-enum class CircleKind : std::int64_t { kVisible = 0, kRisk = 1, kHypothesis = 2 };
+enum class CircleKind : std::int64_t { kVisible = 0, kRisk = 1, kHypothesis = 2, kBlind = 3 };
 inline std::int64_t circle_id(CircleKind kind, int obstacle, std::int64_t piece) {
   if (obstacle < 0) return -1;
   return (static_cast<std::int64_t>(kind) << 56) | (static_cast<std::int64_t>(obstacle) << 24) | (piece & 0xFFFFFF);

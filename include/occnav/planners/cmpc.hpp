@@ -98,6 +98,9 @@ class CmpcPlanner final : public Planner {
   GuidancePlanner guidance_;
   solver::ProblemSpec problem_;
   std::vector<OccludedRegion> regions_;
+  bool blind_reaction_ = false;
+  SeenSpace seen_;                  // cells the sensor has seen this episode
+  std::vector<BlindPoint> blind_;   // this step's blind hiding points
   std::vector<RiskCircle> risk_scratch_;
   std::vector<std::vector<RiskCircle>> branch_risk_;  // per branch, for the plan record
   std::vector<int> obstacle_order_;

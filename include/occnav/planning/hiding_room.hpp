@@ -52,8 +52,14 @@ void set_shadow_rays(const Observation& obs, OccludedRegion& region);
 // +inf when there is none. 0 inside one.
 double hiding_clearance(const std::vector<VisibleObstacle>& obstacles, Vec2 p);
 
-// Distance from the region's apex along ray j (OccludedRegion::room_dir) at which the line first enters a visible obstacle
-// over a positive length, at or after `from`; `until` when it enters none before `until`.
+// Distance along the ray o + t·d (|d| = 1) at which it first enters one of `obstacles` (the
+// shapes that block, above) over a positive length, at or after `from`; `until` when it enters
+// none before `until`.
+double ray_obstacle_entry(Vec2 o, Vec2 d, const std::vector<VisibleObstacle>& obstacles, double from, double until);
+// The same for one obstacle.
+double ray_obstacle_entry(Vec2 o, Vec2 d, const VisibleObstacle& obstacle, double from, double until);
+
+// ray_obstacle_entry from the region's apex along ray j (OccludedRegion::room_dir).
 double hiding_line_stop(const OccludedRegion& region, int j, const std::vector<VisibleObstacle>& obstacles,
                         double from, double until);
 

@@ -30,6 +30,8 @@ struct VisibleObstacle {
   // Empty for a box; otherwise the shape's pieces (a circle, a convex polygon, one per wall
   // segment), each moving with `velocity`. Planners cover each piece with circles.
   std::vector<ObstaclePart> parts;
+  // Out of view, handed on by the planner's memory of static obstacles (obstacle_memory.hpp).
+  bool remembered = false;
 };
 
 struct Observation {

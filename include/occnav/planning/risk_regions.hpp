@@ -55,6 +55,7 @@
 #include "occnav/planning/footprint.hpp"
 #include "occnav/planning/observation.hpp"
 #include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/seen_space.hpp"
 
 namespace occnav {
 
@@ -107,6 +108,10 @@ struct RiskRegionParams {
   // Inscribed radius of the smallest hidden obstacle guarded against, m; ≤ 0: the occluder's own
   // (r_obs/√2, a square as large as the occluder: the paper's hidden obstacles are its blocks).
   double hidden_inscribed = 0.0;
+  // Blind points (compute_blind_risk_regions; ours, off unless the planner asks for them):
+  // frontier points' circles as reachable sets whatever the model, and their growth bound.
+  bool blind_reachable = false;
+  double blind_reaction_time = 0.0;  // > 0: frontier reachable sets stop growing after this, s
 };
 
 // One risk circle.
@@ -124,6 +129,7 @@ struct RiskCircle {
   bool shrunk = false;      // the containment rule reduced the radius
   double speed_gain = 0;    // braking regions: radius grows by speed_gain·v + speed_gain2·v², s
   double speed_gain2 = 0;   // s²/m
+  std::int64_t blind_key = -1;  // a blind hiding point's cell (BlindPoint::key; region = −1), else −1
 };
 
 // Risk circles for the given occluded regions and one assumed hidden-obstacle speed v_obs_max
@@ -151,5 +157,21 @@ std::vector<RiskCircle> compute_risk_regions(const Observation& obs, double v_ob
 
 // Eq. (risk_radius) alone, with the speed floor: dist / (max(v, v_floor) + σ) · v_obs_max + r_obs.
 double risk_radius(double dist, double v, double v_obs_max, double r_obs, const RiskRegionParams& params);
+
+// Risk circles at blind hiding points (seen_space.hpp) for one v_obs_max, appended to `out`
+// (region = −1, line = 0, index = the point's rank, blind_key = its key). Each is centred at the
+// point and starts from the hidden obstacle's bounding radius r_h (the point's own radius for a
+// remembered obstacle, else ‖observation default_obstacle_size‖/2, in place of eq. risk_radius's
+// r_obs), bounded by eq. (risk_radius) with the speed floor, the cap r_max and the containment
+// rule (so a standing robot is never inside one); circles shrunk below min_radius are dropped.
+//   * A frontier point with blind_reachable: a reachable set growing at v_obs,max from r_h, and
+//     with blind_reaction_time T_r > 0 growing at most to r_h + v_obs,max·T_r (as the reaction
+//     model of the shadow regions: a hidden obstacle heading for the robot's path ahead enters the
+//     view cone on its way, in time to be seen and braked for). Without blind_reachable: the
+//     shadow regions' model (braking, reachable or fixed).
+//   * A remembered obstacle: a reachable set without the reaction bound (out of view it is not
+//     seen when it starts), or a fixed circle when neither reachable flag is set.
+void compute_blind_risk_regions(const Observation& obs, const std::vector<BlindPoint>& points, double v_obs_max,
+                                const RiskRegionParams& params, std::vector<RiskCircle>& out);
 
 }  // namespace occnav
