@@ -22,6 +22,22 @@ double hidden_inscribed(const RiskRegionParams& params, double r_obs) {
   return params.hidden_inscribed > 0.0 ? params.hidden_inscribed : r_obs / std::sqrt(2.0);
 }
 
+// Lowers r to `bound` (if above it) and sets `flag`.
+void bound_radius(double& r, double bound, bool& flag) {
+  if (r > bound) {
+    r = bound;
+    flag = true;
+  }
+}
+
+// Containment rule: the largest radius of a circle at `c` that keeps the robot's bounding radius
+// (or its shape) + clearance free at k = 0; `dist` = ‖c − p‖.
+double contained_radius(const Observation& obs, const RiskRegionParams& params, Vec2 c, double dist) {
+  const double r_robot = obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0;
+  return params.body.radius > 0.0 ? params.body.distance(obs.pose, c) - params.containment_clearance
+                                  : dist - (r_robot + params.containment_clearance);
+}
+
 }  // namespace
 
 void keep_regions_with_room(const Observation& obs, const RiskRegionParams& params, std::vector<OccludedRegion>& regions) {
@@ -51,8 +67,6 @@ void keep_regions_with_room(const Observation& obs, const RiskRegionParams& para
 void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegion>& regions, double v_obs_max,
                           const RiskRegionParams& params, std::vector<RiskCircle>& out) {
   out.clear();
-  const double r_robot = obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0;
-  const double keep_clear = r_robot + params.containment_clearance;
   const int n_regions = std::min(params.regions, static_cast<int>(regions.size()));
   for (int k = 0; k < n_regions; ++k) {
     const OccludedRegion& reg = regions[static_cast<std::size_t>(k)];
@@ -89,27 +103,13 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
         const double a = std::max(params.braking_decel, 1e-6);
         double r = params.braking ? r_obs + v_obs_max * params.braking_delay : rc.paper_radius;
         // Cap.
-        if (r > params.r_max) {
-          r = params.r_max;
-          rc.capped = true;
-        }
+        bound_radius(r, params.r_max, rc.capped);
         // Reaction bound: an obstacle that emerged more than T_r before step k was seen in time.
-        if (!params.braking && params.reachable && params.reaction_time > 0.0 && v_obs_max > 0.0) {
-          const double r_react = r_obs + v_obs_max * params.reaction_time;
-          if (r > r_react) {
-            r = r_react;
-            rc.reaction_bounded = true;
-          }
-        }
+        if (!params.braking && params.reachable && params.reaction_time > 0.0 && v_obs_max > 0.0)
+          bound_radius(r, r_obs + v_obs_max * params.reaction_time, rc.reaction_bounded);
         // Containment rule: keep the robot's bounding radius (or its shape) + clearance free at
         // k = 0.
-        const double r_allowed = params.body.radius > 0.0
-                                     ? params.body.distance(obs.pose, rc.circle.c) - params.containment_clearance
-                                     : dist - keep_clear;
-        if (r > r_allowed) {
-          r = r_allowed;
-          rc.shrunk = true;
-        }
+        bound_radius(r, contained_radius(obs, params, rc.circle.c, dist), rc.shrunk);
         if (r < params.min_radius) continue;  // nothing meaningful left: drop
         rc.circle.r = r;
         if (params.braking) {
@@ -133,8 +133,6 @@ void compute_risk_regions(const Observation& obs, const std::vector<OccludedRegi
 void compute_blind_risk_regions(const Observation& obs, const std::vector<BlindPoint>& points, double v_obs_max,
                                 const RiskRegionParams& params, std::vector<RiskCircle>& out) {
   if (!(v_obs_max > 0.0)) return;
-  const double r_robot = obs.robot != nullptr ? obs.robot->bounding_radius() : 0.0;
-  const double keep_clear = r_robot + params.containment_clearance;
   const double r_default = 0.5 * norm(obs.default_obstacle_size);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double r_h = points[i].radius > 0.0 ? points[i].radius : r_default;
@@ -150,21 +148,10 @@ void compute_blind_risk_regions(const Observation& obs, const std::vector<BlindP
     // A remembered obstacle out of view is not seen if it starts: a reachable set, never bounded.
     const bool braking = params.braking && !params.blind_reachable && !remembered;
     double r = braking ? r_h + v_obs_max * params.braking_delay : rc.paper_radius;
-    if (r > params.r_max) {
-      r = params.r_max;
-      rc.capped = true;
-    }
-    if (!braking && !remembered && params.blind_reaction_time > 0.0 && r > r_h + v_obs_max * params.blind_reaction_time) {
-      r = r_h + v_obs_max * params.blind_reaction_time;
-      rc.reaction_bounded = true;
-    }
-    const double r_allowed = params.body.radius > 0.0
-                                 ? params.body.distance(obs.pose, rc.circle.c) - params.containment_clearance
-                                 : dist - keep_clear;
-    if (r > r_allowed) {
-      r = r_allowed;
-      rc.shrunk = true;
-    }
+    bound_radius(r, params.r_max, rc.capped);
+    if (!braking && !remembered && params.blind_reaction_time > 0.0)
+      bound_radius(r, r_h + v_obs_max * params.blind_reaction_time, rc.reaction_bounded);
+    bound_radius(r, contained_radius(obs, params, rc.circle.c, dist), rc.shrunk);
     if (r < params.min_radius) continue;
     rc.circle.r = r;
     if (braking) {

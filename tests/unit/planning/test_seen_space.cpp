@@ -7,17 +7,12 @@
 #include "occnav/planning/hiding_room.hpp"
 #include "occnav/planning/risk_regions.hpp"
 #include "occnav/planning/seen_space.hpp"
+#include "support/scene_builder.hpp"
 
 namespace occnav {
 namespace {
 
-VisibleObstacle square(int id, Vec2 c, double edge) {
-  VisibleObstacle o;
-  o.id = id;
-  o.box = {c, {edge, edge}, 0.0};
-  o.bound = o.box.bounding_circle();
-  return o;
-}
+VisibleObstacle square(int id, Vec2 c, double edge) { return test::visible_box(id, OrientedBox{c, {edge, edge}, 0.0}); }
 
 Observation view(Vec2 p, double theta, double range, double fov_deg) {
   Observation o;
