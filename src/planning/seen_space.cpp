@@ -24,12 +24,11 @@ bool full_view(double fov) { return fov >= 2.0 * kPi - 1e-9; }
 SeenSpace::SeenSpace(SeenSpaceParams p) : params_(p) {
   params_.cell = std::max(params_.cell, 0.05);
   params_.window = std::max(params_.window, 8);
-  clear();
 }
 
 void SeenSpace::clear() {
-  cells_.assign(static_cast<std::size_t>(params_.window) * static_cast<std::size_t>(params_.window),
-                Cell{kNoCell, kNoCell, kUnknown});
+  // The grid is allocated by the first update() (a planner with blind points off never needs it).
+  if (!cells_.empty()) std::fill(cells_.begin(), cells_.end(), Cell{kNoCell, kNoCell, kUnknown});
   seen_count_ = 0;
   looked_ = false;
 }
@@ -49,6 +48,7 @@ SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) {
 }
 
 std::uint8_t SeenSpace::state(std::int32_t ix, std::int32_t iy) const {
+  if (cells_.empty()) return kUnknown;
   const Cell& c = slot(ix, iy);
   return c.ix == ix && c.iy == iy ? c.state : kUnknown;
 }
@@ -72,6 +72,9 @@ void SeenSpace::update(const Observation& obs) {
   const double range = obs.sensor.range;
   const double fov = std::min(obs.sensor.fov, 2.0 * kPi);
   if (full_view(fov) || !(range > 0.0) || !(fov > 0.0) || !std::isfinite(obs.pose.p.x) || !std::isfinite(obs.pose.p.y)) return;
+  if (cells_.empty())
+    cells_.assign(static_cast<std::size_t>(params_.window) * static_cast<std::size_t>(params_.window),
+                  Cell{kNoCell, kNoCell, kUnknown});
   const Vec2 p = obs.pose.p;
   // Obstacles that can stop a ray within range.
   near_.clear();
