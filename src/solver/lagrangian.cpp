@@ -25,6 +25,10 @@ StageVec consensus_mask(const ProblemSpec& p) {
 
 namespace {
 
+// sin and cos of one angle in one libm call (the compiler fuses std::sin/std::cos pairs only in
+// some paths; the value-only pass called both separately, two calls per stage).
+inline void sin_cos(double a, double& s, double& c) { ::sincos(a, &s, &c); }
+
 // Input-limit row i of stage k (problem.hpp): g = a·(v_k, ω_k) + a_prev·v_{k−1} + b.
 struct LinearRow {
   Eigen::Vector2d a;
@@ -49,7 +53,8 @@ inline LinearRow input_row(const ProblemSpec& p, int i) {
 // respect to stage k, and to the state columns of stage k−1) are sparse; evaluate() uses them
 // entry by entry.
 inline State kin_residual(const State& sk, const StageVec& xk, double dt) {
-  const double c = std::cos(sk(2)), s = std::sin(sk(2));
+  double c = 0.0, s = 0.0;
+  sin_cos(sk(2), s, c);
   const double v = xk(kIv), w = xk(kIw);
   return State(xk(kIpx) - sk(0) - v * dt * c, xk(kIpy) - sk(1) - v * dt * s, xk(kItheta) - sk(2) - w * dt);
 }
@@ -81,7 +86,8 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
   double L = 0.0;
   // cos/sin of θ(k), carried from stage to stage: stage k computes those of θ(k+1) once, for its
   // own circles and for H_kin of stage k+1 (one cos/sin per stage).
-  double cos_k = std::cos(p.s0(2)), sin_k = std::sin(p.s0(2));
+  double cos_k = 0.0, sin_k = 0.0;
+  sin_cos(p.s0(2), sin_k, cos_k);
   for (int k = 0; k < n; ++k) {
     const StageVec& xk = x[k];
     const bool has_prev = k > 0;
@@ -185,8 +191,7 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
     {
       const Eigen::Vector2d pk = xk.segment<2>(kIpx);
       if (has_segments || k + 1 < n) {
-        cos_k = std::cos(xk(kItheta));  // θ(k+1)
-        sin_k = std::sin(xk(kItheta));
+        sin_cos(xk(kItheta), sin_k, cos_k);  // θ(k+1)
       }
       const double cth = has_segments ? cos_k : 1.0;
       const double sth = has_segments ? sin_k : 0.0;
@@ -304,8 +309,8 @@ Feasibility feasibility(const ProblemSpec& p, int branch, const StageVec* x) {
     const State h = kin_residual(s_k, x[k], p.dt);
     f.kin = std::max(f.kin, h.cwiseAbs().maxCoeff());
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
-    const double cth = has_segments ? std::cos(x[k](kItheta)) : 1.0;
-    const double sth = has_segments ? std::sin(x[k](kItheta)) : 0.0;
+    double cth = 1.0, sth = 0.0;
+    if (has_segments) sin_cos(x[k](kItheta), sth, cth);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
       const Eigen::Vector2d ck = ci.centre_at(k + 1, p.dt);
@@ -341,8 +346,8 @@ Feasibility update_constraint_duals(const ProblemSpec& p, int branch, const Stag
     du.kin[k] += 2.0 * rho.rho_kin * h;
     // eqs. (constrained1), (constrained2), with the max of the standard inequality update
     const Eigen::Vector2d pk = x[k].segment<2>(kIpx);
-    const double cth = has_segments ? std::cos(x[k](kItheta)) : 1.0;
-    const double sth = has_segments ? std::sin(x[k](kItheta)) : 0.0;
+    double cth = 1.0, sth = 0.0;
+    if (has_segments) sin_cos(x[k](kItheta), sth, cth);
     for (int j = 0; j < br.n_circles(); ++j) {
       const MovingCircle& ci = br.circles[j];
       const double rk = ci.radius_at(k + 1, p.dt, x[k](kIv));
