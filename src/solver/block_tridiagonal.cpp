@@ -11,27 +11,41 @@ static_assert(kNx == 5, "the kernels below are written for 5×5 blocks");
 constexpr int kN = kNx;
 
 // In place: the lower triangle of `s` becomes its Cholesky factor L (s = L·Lᵀ; the strict upper
-// triangle is set to 0), inv(i) = 1 / L(i, i). Column by column (left-looking). Returns false when
-// a pivot is not positive (or NaN): s is not positive definite.
+// triangle is set to 0), inv(i) = 1 / L(i, i). Column by column (left-looking) in the square-root-
+// free form: the columns hold u(i, j) = L(i, j)·L(j, j) with pivots d_j = L(j, j)², so that
+// u(i, j) = s(i, j) − Σ_m u(i, m)·u(j, m)/d_m needs one division per column on the chain from
+// column to column, and the five square roots that scale u to L come last, independent of each
+// other. Returns false when a pivot is not positive (or NaN): s is not positive definite.
 inline bool cholesky_5x5(StageMat& s, StageVec& inv) {
+  double dinv[kN];
   #pragma GCC unroll 5
   for (int j = 0; j < kN; ++j) {
+    double w[kN];  // w_m = u(j, m)/d_m
     double dj = s(j, j);
     #pragma GCC unroll 5
-    for (int m = 0; m < j; ++m) dj -= s(j, m) * s(j, m);
+    for (int m = 0; m < j; ++m) {
+      w[m] = s(j, m) * dinv[m];
+      dj -= s(j, m) * w[m];
+    }
     if (!(dj > 0.0)) return false;
-    const double ljj = std::sqrt(dj);
-    const double r = 1.0 / ljj;
-    s(j, j) = ljj;
-    inv(j) = r;
+    dinv[j] = 1.0 / dj;
+    s(j, j) = dj;
     #pragma GCC unroll 5
     for (int i = j + 1; i < kN; ++i) {
       double v = s(i, j);
       #pragma GCC unroll 5
-      for (int m = 0; m < j; ++m) v -= s(i, m) * s(j, m);
-      s(i, j) = v * r;
+      for (int m = 0; m < j; ++m) v -= s(i, m) * w[m];
+      s(i, j) = v;
       s(j, i) = 0.0;
     }
+  }
+  #pragma GCC unroll 5
+  for (int j = 0; j < kN; ++j) {
+    const double r = std::sqrt(dinv[j]);  // 1/L(j, j)
+    inv(j) = r;
+    s(j, j) *= r;  // d_j/√d_j = L(j, j)
+    #pragma GCC unroll 5
+    for (int i = j + 1; i < kN; ++i) s(i, j) *= r;
   }
   return true;
 }
@@ -121,8 +135,7 @@ bool factor(const StageMat* d, const StageMat* e, int n, double damping, BlockTr
         }
     }
     if (!cholesky_5x5(s, inv)) return false;
-    f.l[k] = s;
-    lower_inverse(s, inv, f.l_inv[k]);
+    lower_inverse(s, inv, f.l_inv[k]);  // L_k itself is not kept: every later use is of L_k⁻¹
   }
   f.n = n;
   return true;

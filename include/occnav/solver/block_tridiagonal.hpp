@@ -21,8 +21,7 @@ namespace occnav::solver {
 
 // Factor and solve storage for one horizon (caller-owned, e.g. part of a solver workspace).
 struct BlockTridiagonalFactor {
-  std::array<StageMat, kMaxHorizon> l{};      // lower-triangular diagonal factors L_k
-  std::array<StageMat, kMaxHorizon> l_inv{};  // their inverses L_k⁻¹ (lower triangular)
+  std::array<StageMat, kMaxHorizon> l_inv{};  // inverses L_k⁻¹ of the diagonal factors (lower triangular)
   std::array<StageMat, kMaxHorizon> c{};      // sub-diagonal factors C_k = E_k·L_{k−1}^{−T}
   int n = 0;                              // number of block rows of the last factorisation
   bool upper_c = false;                   // every C_k upper triangular (the solves skip its zeros)

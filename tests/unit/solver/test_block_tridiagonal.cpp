@@ -45,9 +45,13 @@ TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
     BlockTridiagonalFactor f;
     ASSERT_TRUE(factor_block_tridiagonal(d.data(), e.data(), n, damping, f));
     EXPECT_EQ(f.upper_c, n == 1) << "dense sub-diagonal blocks: the general path";
-    // Each stored inverse is lower triangular and inverts its factor.
+    // Each stored inverse is lower triangular and inverts its diagonal factor: the 5×5 diagonal
+    // block of the dense Cholesky factor of H + damping·I (Eigen's LLT; the block Cholesky is the
+    // same factorisation).
+    const Eigen::MatrixXd l_dense = (H + damping * Eigen::MatrixXd::Identity(5 * n, 5 * n)).llt().matrixL();
     for (int k = 0; k < n; ++k) {
-      EXPECT_LT((f.l_inv[k] * f.l[k] - StageMat::Identity()).cwiseAbs().maxCoeff(), 1e-12) << "stage " << k;
+      const StageMat lk = l_dense.block<5, 5>(5 * k, 5 * k);
+      EXPECT_LT((f.l_inv[k] * lk - StageMat::Identity()).cwiseAbs().maxCoeff(), 1e-10) << "stage " << k;
       for (int i = 0; i < 5; ++i)
         for (int j = i + 1; j < 5; ++j) EXPECT_EQ(f.l_inv[k](i, j), 0.0);
     }
