@@ -34,7 +34,8 @@ void SeenSpace::clear() {
 }
 
 std::int32_t SeenSpace::index_of(double x) const {
-  return static_cast<std::int32_t>(std::floor(x / params_.cell));
+  // Clamped so that no coordinate converts out of range (the cells there alias, harmlessly).
+  return static_cast<std::int32_t>(std::clamp(std::floor(x / params_.cell), -1e9, 1e9));
 }
 
 const SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) const {
