@@ -260,10 +260,11 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   const double v_ref = branch::nominal_v_ref(obs, shared_.v_ref_param);
   risk_params_.v_floor = risk_v_floor_ > 0.0 ? risk_v_floor_ : std::max(0.05, risk_v_floor_ratio_ * v_ref);
   risk_params_.r_max = risk_r_max_ > 0.0 ? risk_r_max_ : std::max(0.1, risk_r_max_time_ * v_ref);
-  // Reaction bound (risk_model = reaction): time to see an emerging obstacle at the next plan and
-  // brake to a stop from the reference speed.
-  risk_params_.reaction_time = risk_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
-  risk_params_.blind_reaction_time = blind_reaction_ ? obs.control_period + v_ref / std::max(robot.max_decel, 1e-6) : 0.0;
+  // Reaction bound (risk_model = reaction, and blind_model = reaction for the blind points): time
+  // to see an emerging obstacle at the next plan and brake to a stop from the reference speed.
+  const double reaction_time = obs.control_period + v_ref / std::max(robot.max_decel, 1e-6);
+  risk_params_.reaction_time = risk_reaction_ ? reaction_time : 0.0;
+  risk_params_.blind_reaction_time = blind_reaction_ ? reaction_time : 0.0;
   risk_params_.braking_delay = obs.control_period;
   risk_params_.braking_decel = robot.max_decel;
   // The containment rule measures from the observed pose, the footprint centre (offset 0); the

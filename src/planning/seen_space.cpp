@@ -113,35 +113,67 @@ void SeenSpace::update(const Observation& obs) {
   }
 }
 
+namespace {
+
+// Nearest first; ties by key (deterministic).
+bool nearer(const BlindPoint& a, const BlindPoint& b) {
+  if (a.distance != b.distance) return a.distance < b.distance;
+  return a.key < b.key;
+}
+
+// A point at `rel` from the robot (`dist` = ‖rel‖) that a blind point may be at: within `reach`,
+// not behind the robot's centre, and out of view (outside the view cone or beyond the range).
+bool blind_spot(const Observation& obs, Vec2 heading, Vec2 rel, double dist, double fov, double reach) {
+  if (dist > reach || dot(rel, heading) < 0.0) return false;
+  const double bearing = std::abs(wrap_angle(std::atan2(rel.y, rel.x) - obs.pose.theta));
+  return bearing > 0.5 * fov || dist > obs.sensor.range;
+}
+
+}  // namespace
+
 void SeenSpace::blind_points(const Observation& obs, std::vector<BlindPoint>& out) const {
   out.clear();
   const double fov = std::min(obs.sensor.fov, 2.0 * kPi);
-  if ((params_.points <= 0 && params_.remembered_points <= 0) || full_view(fov) || !std::isfinite(obs.pose.p.x) || !std::isfinite(obs.pose.p.y)) return;
-  const Vec2 p = obs.pose.p;
+  if ((params_.points <= 0 && params_.remembered_points <= 0) || full_view(fov) || !std::isfinite(obs.pose.p.x) ||
+      !std::isfinite(obs.pose.p.y))
+    return;
   const Vec2 heading{std::cos(obs.pose.theta), std::sin(obs.pose.theta)};
-  const double r_in = 0.5 * std::min(obs.default_obstacle_size.x, obs.default_obstacle_size.y);
   const double reach = std::min(params_.reach, 0.5 * params_.window * params_.cell - params_.cell);
+  if (params_.points > 0) frontier_points(obs, heading, fov, reach, out);
+  // Remembered obstacles of a mover's size out of view: any may start to move unseen.
+  const std::size_t first = out.size();
+  const double r_h = 0.5 * norm(obs.default_obstacle_size);
+  for (const VisibleObstacle& o : obs.obstacles) {
+    if (!o.remembered || o.bound.r > 2.0 * r_h) continue;
+    const Vec2 rel = o.bound.c - obs.pose.p;
+    const double dist = norm(rel);
+    if (blind_spot(obs, heading, rel, dist, fov, reach)) out.push_back({o.bound.c, dist, kRememberedKey + o.id, o.bound.r});
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), nearer);
+  if (static_cast<int>(out.size() - first) > params_.remembered_points)
+    out.resize(first + static_cast<std::size_t>(std::max(0, params_.remembered_points)));
+}
+
+void SeenSpace::frontier_points(const Observation& obs, Vec2 heading, double fov, double reach,
+                                std::vector<BlindPoint>& out) const {
+  const Vec2 p = obs.pose.p;
+  const double r_in = 0.5 * std::min(obs.default_obstacle_size.x, obs.default_obstacle_size.y);
   const std::int32_t ix0 = index_of(p.x - reach), ix1 = index_of(p.x + reach);
   const std::int32_t iy0 = index_of(p.y - reach), iy1 = index_of(p.y + reach);
   candidates_.clear();
-  for (std::int32_t iy = iy0; iy <= iy1 && params_.points > 0; ++iy)
+  for (std::int32_t iy = iy0; iy <= iy1; ++iy)
     for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
       if (state(ix, iy) != kShadowed) continue;  // seen, or never even hidden from view
       // The frontier: a never-seen cell beside a seen one.
       if (!seen_cell(ix - 1, iy) && !seen_cell(ix + 1, iy) && !seen_cell(ix, iy - 1) && !seen_cell(ix, iy + 1)) continue;
       const Vec2 c{(ix + 0.5) * params_.cell, (iy + 0.5) * params_.cell};
-      const Vec2 rel = c - p;
-      const double dist = norm(rel);
-      if (dist > reach || dot(rel, heading) < 0.0) continue;  // far, or behind the robot's centre
-      const double bearing = std::abs(wrap_angle(std::atan2(rel.y, rel.x) - obs.pose.theta));
-      if (bearing <= 0.5 * fov && dist <= obs.sensor.range) continue;  // in view: a shadow or the range edge
+      const double dist = norm(c - p);
+      // In view, a frontier cell is a shadow or the range edge: the shadow regions' business.
+      if (!blind_spot(obs, heading, c - p, dist, fov, reach)) continue;
       const std::int64_t key = (static_cast<std::int64_t>(ix & 0xFFF) << 12) | static_cast<std::int64_t>(iy & 0xFFF);
       candidates_.push_back({c, dist, key});
     }
-  std::sort(candidates_.begin(), candidates_.end(), [](const BlindPoint& a, const BlindPoint& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.key < b.key;
-  });
+  std::sort(candidates_.begin(), candidates_.end(), nearer);
   const double separation = 2.0 * r_in;
   for (const BlindPoint& cand : candidates_) {
     bool apart = true;
@@ -153,24 +185,6 @@ void SeenSpace::blind_points(const Observation& obs, std::vector<BlindPoint>& ou
     out.push_back(cand);
     if (static_cast<int>(out.size()) >= params_.points) break;
   }
-  // Remembered obstacles of a mover's size out of view: any may start to move unseen.
-  const std::size_t first = out.size();
-  const double r_h = 0.5 * norm(obs.default_obstacle_size);
-  for (const VisibleObstacle& o : obs.obstacles) {
-    if (!o.remembered || o.bound.r > 2.0 * r_h) continue;
-    const Vec2 rel = o.bound.c - p;
-    const double dist = norm(rel);
-    if (dist > reach || dot(rel, heading) < 0.0) continue;
-    const double bearing = std::abs(wrap_angle(std::atan2(rel.y, rel.x) - obs.pose.theta));
-    if (bearing <= 0.5 * fov && dist <= obs.sensor.range) continue;  // in view: behind another obstacle
-    out.push_back({o.bound.c, dist, kRememberedKey + o.id, o.bound.r});
-  }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [](const BlindPoint& a, const BlindPoint& b) {
-    if (a.distance != b.distance) return a.distance < b.distance;
-    return a.key < b.key;
-  });
-  if (static_cast<int>(out.size() - first) > params_.remembered_points)
-    out.resize(first + static_cast<std::size_t>(std::max(0, params_.remembered_points)));
 }
 
 }  // namespace occnav

@@ -95,6 +95,8 @@ class SeenSpace {
   Cell& slot(std::int32_t ix, std::int32_t iy);
   bool seen_cell(std::int32_t ix, std::int32_t iy) const;
   void mark(std::int32_t ix, std::int32_t iy, std::uint8_t st);
+  // The frontier points of blind_points(), appended to `out`.
+  void frontier_points(const Observation& obs, Vec2 heading, double fov, double reach, std::vector<BlindPoint>& out) const;
 
   SeenSpaceParams params_;
   std::vector<Cell> cells_;

@@ -19,6 +19,16 @@ solver::ProblemSpec straight_problem() {
   return p;
 }
 
+// straight_problem() over 12 steps of 0.25 s at v_ref 1.6 m/s, guided towards `g`.
+solver::ProblemSpec long_problem(Eigen::Vector2d g) {
+  solver::ProblemSpec p = straight_problem();
+  p.horizon = 12;
+  p.dt = 0.25;
+  p.v_ref = 1.6;
+  p.branches[0].guidance = g;
+  return p;
+}
+
 // 16 circles of radius r with centres on a circle of `radius` about the origin, as obstacles or
 // as risk circles.
 void add_ring(solver::BranchSpec& b, double radius, double r, bool risk) {
@@ -54,11 +64,7 @@ TEST(Rollout, MarginOfAStraightRunAgainstACircle) {
 }
 
 TEST(Rollout, BestCandidateIsFeasibleAndNearsTheTarget) {
-  solver::ProblemSpec p = straight_problem();
-  p.horizon = 12;
-  p.dt = 0.25;
-  p.v_ref = 1.6;
-  p.branches[0].guidance = Eigen::Vector2d(6.0, 3.0);
+  solver::ProblemSpec p = long_problem(Eigen::Vector2d(6.0, 3.0));
   // A disc straight ahead.
   solver::MovingCircle c;
   c.c0 = Eigen::Vector2d(1.6, 0.0);
@@ -98,11 +104,7 @@ TEST(Rollout, NoneWhenEnclosed) {
 // evasion takes the candidate with the best margin against the mover alone, which clears it,
 // though it enters a risk circle; without the mover nothing is taken (the enclosure stands).
 TEST(Rollout, EvadesASeenMoverWhenNoCandidateIsFeasible) {
-  solver::ProblemSpec p = straight_problem();
-  p.horizon = 12;
-  p.dt = 0.25;
-  p.v_ref = 1.6;
-  p.branches[0].guidance = Eigen::Vector2d(5.0, 0.0);
+  solver::ProblemSpec p = long_problem(Eigen::Vector2d(5.0, 0.0));
   solver::MovingCircle mover;
   mover.c0 = Eigen::Vector2d(0.0, -3.0);
   mover.vel = Eigen::Vector2d(0.0, 1.5);

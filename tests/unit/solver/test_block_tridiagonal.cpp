@@ -51,7 +51,7 @@ TEST(BlockTridiagonal, MatchesDenseLdltOnRandomSpdMatrix) {
     const Eigen::MatrixXd l_dense = (H + damping * Eigen::MatrixXd::Identity(5 * n, 5 * n)).llt().matrixL();
     for (int k = 0; k < n; ++k) {
       const StageMat lk = l_dense.block<5, 5>(5 * k, 5 * k);
-      EXPECT_LT((f.l_inv[k] * lk - StageMat::Identity()).cwiseAbs().maxCoeff(), 1e-10) << "stage " << k;
+      EXPECT_LT((f.l_inv[k] * lk - StageMat::Identity()).cwiseAbs().maxCoeff(), 1e-12) << "stage " << k;
       for (int i = 0; i < 5; ++i)
         for (int j = i + 1; j < 5; ++j) EXPECT_EQ(f.l_inv[k](i, j), 0.0);
     }
