@@ -1,6 +1,7 @@
 #include "occnav/planners/branch_common.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace occnav::branch {
@@ -149,11 +150,13 @@ void fit_to_body(const BodyShape& body, double margin, solver::MovingCircle& c) 
 }
 
 solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, const BodyShape& body,
-                                         double margin, int room, double range, solver::BranchSpec& b) {
+                                         double margin, int room, double range, solver::BranchSpec& b,
+                                         const std::vector<double>* stop_times) {
   // Every obstacle's cover circles within range, nearest surface first (ties keep `order`).
   struct Piece {
     Circle c;
     Vec2 vel;
+    double stop;  // stop time, s
     double dist;
     std::int64_t id;  // circle_id of the obstacle's cover circle
   };
@@ -165,11 +168,13 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
   for (int idx : order) {
     const auto& o = obs.obstacles[idx];
     obstacle_cover(o, cover);
+    const double stop = stop_times != nullptr ? (*stop_times)[static_cast<std::size_t>(idx)]
+                                              : std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < cover.size(); ++i) {
       const Circle& c = cover[i];
       const double d = distance(c.c, obs.pose.p) - c.r;
       if (cover.size() == 1 || d <= range)
-        pieces.push_back({c, o.velocity, d, circle_id(CircleKind::kVisible, o.id, static_cast<std::int64_t>(i))});
+        pieces.push_back({c, o.velocity, stop, d, circle_id(CircleKind::kVisible, o.id, static_cast<std::int64_t>(i))});
     }
   }
   std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& p, const Piece& q) { return p.dist < q.dist; });
@@ -177,6 +182,7 @@ solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vect
     solver::MovingCircle c;
     c.c0 = Eigen::Vector2d(pieces[i].c.c.x, pieces[i].c.c.y);
     c.vel = Eigen::Vector2d(pieces[i].vel.x, pieces[i].vel.y);
+    c.stop_time = pieces[i].stop;
     c.r = pieces[i].c.r;
     fit_to_body(body, margin, c);
     c.id = pieces[i].id;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "occnav/core/rng.hpp"
 #include "occnav/planners/branch_common.hpp"
 #include "occnav/planners/rollout_recovery.hpp"
 #include "occnav/planning/prediction.hpp"
+#include "occnav/planning/risk_reveal.hpp"
 
 namespace occnav {
 
@@ -73,6 +75,15 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
        "reachable: circle of step k grows as r_obs + v_obs,max·t_k up to eq. (risk_radius); reaction: the same, "
        "growing at most for T_r = control period + v_ref/max_decel (passive safety under replanning); paper: eq. "
        "(risk_radius) at every step; braking: r_obs + v_obs,max·T plus speed terms, passable slowly (risk_regions.hpp)"},
+      {"risk_reveal", K::kBool, 0.0, "", 0, 1, {},
+       "a risk circle constrains the planned states up to the first one from which its centre is in view, not the "
+       "whole horizon (false: every state, as the paper; off by default, README, Obstacle-dense scenes; risk_reveal.hpp)"},
+      {"predict_stop", K::kBool, 1.0, "", 0, 1, {},
+       "a seen mover is predicted to stop where it would touch a standing obstacle in its way (false: constant "
+       "velocity through everything, as eq. Gobs; prediction.hpp)"},
+      {"risk_escape", K::kBool, 1.0, "", 0, 1, {},
+       "when a solve fails while a moving obstacle is in view and in range, solve the step again without risk "
+       "circles and execute that plan if it is usable (a seen mover outranks a hypothetical one; false: brake)"},
       {"risk_hiding_room", K::kBool, 1.0, "", 0, 1, {},
        "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
        "room are skipped (false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
@@ -149,6 +160,9 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_reaction_ = p.choice("risk_model") == "reaction";
   risk_params_.braking = p.choice("risk_model") == "braking";
   risk_params_.hiding_room = p.boolean("risk_hiding_room");
+  risk_reveal_ = p.boolean("risk_reveal");
+  risk_escape_ = p.boolean("risk_escape");
+  predict_stop_ = p.boolean("predict_stop");
   risk_params_.hidden_inscribed = p.number("risk_hidden_size") > 0.0 ? 0.5 * p.number("risk_hidden_size") : 0.0;
   risk_v_floor_ = p.number("risk_v_floor");
   risk_v_floor_ratio_ = p.number("risk_v_floor_ratio");
@@ -199,6 +213,8 @@ void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   fallback_.reset();
   reverse_.reset();
   seen_.clear();
+  have_plan_ = false;
+  escape_until_ = -1.0;
   failures_ = 0;
   successes_ = 0;
   held_ = 0;
@@ -251,6 +267,70 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
   solver_.seed_rollout(seed_.data(), shared_.horizon);
 }
 
+bool CmpcPlanner::escape_without_risk(const Observation& obs, Plan& out, bool escaping) {
+  // Only a mover that is in view, not a remembered block, within the obstacle range.
+  bool mover = false;
+  for (const VisibleObstacle& o : obs.obstacles)
+    if (!o.remembered && norm(o.velocity) > 0.05 && distance(o.box.c, obs.pose.p) <= shared_.obstacle_range) mover = true;
+  bool any_risk = false;
+  for (int z = 0; z < problem_.n_branches; ++z) any_risk = any_risk || problem_.branches[z].n_risk > 0;
+  if (!mover || !any_risk) return false;
+  for (int z = 0; z < problem_.n_branches; ++z) {
+    problem_.branches[z].n_risk = 0;
+    branch_risk_[z].clear();
+  }
+  // From the last escape plan while escaping, else cold (never from the failed iterate); the full
+  // iteration budget, not the recovery bound.
+  if (!escaping) solver_.reset();
+  solver_.options().max_iterations = max_iterations_;
+  const solver::SolveReport& rep = solver_.solve(problem_);
+  if (rep.status == solver::SolveStatus::kBadInput || !rep.usable(solver_.options().feasibility_tol)) {
+    solver_.reset();
+    escape_until_ = -1.0;
+    return false;
+  }
+  escape_until_ = obs.t + kEscapeHold;
+  out.risk_regions.clear();
+  out.occluded_regions.clear();
+  fill_plan(obs, rep, out);
+  const int pick = pick_executed_branch();
+  out.executed_branch = std::max(pick, 0);
+  const solver::Input u0 = pick >= 0 ? solver::Input(solver_.input(pick, 0)) : branch::weighted_first_input(solver_, problem_);
+  out.v_cmd = u0(0);
+  out.omega_cmd = u0(1);
+  // Still a fallback step (the full problem failed): counted and traced as one.
+  out.status = PlanStatus::kFallback;
+  out.telemetry.fallback = true;
+  have_plan_ = true;
+  fallback_.remember(solver_, std::max(pick, 0), shared_.horizon, obs.t, shared_.dt);
+  return true;
+}
+
+void CmpcPlanner::predict_sight_path(const Observation& obs, int z) {
+  const int n = shared_.horizon;
+  sight_.resize(static_cast<std::size_t>(n));
+  const double offset = shared_.plan_offset(*obs.robot);  // states are planned points; the sensor is at the footprint centre
+  if (!have_plan_) {
+    // Straight on at the measured speed.
+    const Vec2 h{std::cos(obs.pose.theta), std::sin(obs.pose.theta)};
+    const double v = std::max(obs.v, 0.0);
+    for (int k = 1; k <= n; ++k) sight_[static_cast<std::size_t>(k - 1)] = {obs.pose.p + h * (v * k * shared_.dt), obs.pose.theta};
+    return;
+  }
+  // The last plan's s(k + shift), linearly interpolated, held at s(N).
+  const double shift = shared_.shift_for(obs.control_period);
+  for (int k = 1; k <= n; ++k) {
+    const double at = std::min(static_cast<double>(n), k + shift);
+    const int i0 = std::min(static_cast<int>(std::floor(at)), n);
+    const int i1 = std::min(i0 + 1, n);
+    const double w = at - i0;
+    const solver::State a = solver_.state(z, i0), b = solver_.state(z, i1);
+    const double theta = a(2) + w * (b(2) - a(2));
+    const Vec2 h{std::cos(theta), std::sin(theta)};
+    sight_[static_cast<std::size_t>(k - 1)] = {Vec2{a(0) + w * (b(0) - a(0)), a(1) + w * (b(1) - a(1))} + h * offset, theta};
+  }
+}
+
 solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
   const RobotSpec& robot = *obs.robot;
   const BodyShape body = shared_.body(robot);  // the robot in every keep-out circle, at the planned point
@@ -284,6 +364,12 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   // Visible obstacles, nearest first, within range: moving keep-out circles (eq. Gobs) with the
   // constant-velocity prediction c(k) = c0 + v·k·dt.
   branch::obstacles_in_range(obs, shared_.obstacle_range, obstacle_order_);
+  // Where each seen mover would stop at a standing obstacle in its way (predict_stop).
+  stop_times_.assign(obs.obstacles.size(), std::numeric_limits<double>::infinity());
+  if (predict_stop_)
+    for (int idx : obstacle_order_)
+      if (norm(obs.obstacles[static_cast<std::size_t>(idx)].velocity) > 0.0)
+        stop_times_[static_cast<std::size_t>(idx)] = stop_time(obs.obstacles, static_cast<std::size_t>(idx), problem_.horizon * problem_.dt);
 
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
@@ -297,8 +383,11 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
     if (vobs > 0.0 && !blind_.empty()) compute_blind_risk_regions(obs, blind_, vobs, risk_params_, branch_risk_[z]);
     const int risk_n = std::min<int>(static_cast<int>(branch_risk_[z].size()), solver::kMaxCirclesPerStep / 4);
     branch_risk_[z].resize(risk_n);
+    const bool reveal = risk_reveal_ && risk_n > 0;
+    if (reveal) predict_sight_path(obs, z);
     solver::InputCheck added = branch::add_visible_obstacles(obs, obstacle_order_, body, shared_.safety_margin,
-                                                             solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b);
+                                                             solver::kMaxCirclesPerStep - risk_n, shared_.obstacle_range, b,
+                                                             &stop_times_);
     for (std::size_t i = 0; added.ok() && i < branch_risk_[z].size(); ++i) {
       const RiskCircle& rc = branch_risk_[z][i];
       solver::MovingCircle c;
@@ -312,6 +401,12 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
         c.growth = rc.growth;
       }
       branch::fit_to_body(body, shared_.safety_margin, c);
+      // Cut after the first planned state that sees the centre (risk_reveal.hpp); blind points stay whole.
+      if (reveal && rc.region >= 0) {
+        const int seen = first_state_seeing(obs, rc.circle.c, regions_[static_cast<std::size_t>(rc.region)].obstacle_index,
+                                            sight_.data(), shared_.horizon);
+        if (seen <= shared_.horizon) c.last_step = seen;
+      }
       // Identity: the occluder piece of its region, the tangent line and i of eq. (centers); a
       // blind point's cell.
       c.id = rc.region < 0 ? branch::circle_id(branch::CircleKind::kBlind, static_cast<int>(rc.blind_key), 0)
@@ -370,12 +465,23 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   if (reverse_.active() || (stuck && reverse_.try_start(obs, guide.point))) {
     reverse_.command(obs, out);
     solver_.reset();  // the next solve starts from the new pose, cold
+    have_plan_ = false;
     failures_ = 0;
     held_ = 0;
     return;
   }
 
-  const solver::InputCheck built = build_problem(obs, guide);
+  solver::InputCheck built = build_problem(obs, guide);
+  // Escaping a seen mover (escape_without_risk): the next steps go on without risk circles while
+  // one is in range, for kEscapeHold after the last escape plan.
+  if (built.ok() && risk_escape_ && obs.t <= escape_until_) {
+    if (escape_without_risk(obs, out, true)) {
+      note_outcome(true);
+      return;
+    }
+    escape_until_ = -1.0;
+    built = build_problem(obs, guide);  // the risk circles back
+  }
   solver::SolverOptions& o = solver_.options();
   // Bounded effort while recovering from a failed solve (the next solve starts from the braking plan).
   o.max_iterations = failures_ > 0 && recovery_iterations_ > 0 ? std::min(max_iterations_, recovery_iterations_)
@@ -385,6 +491,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
   // Bad numbers in the problem (e.g. a non-finite obstacle, a circle that did not fit): a failed
   // step like any other, braked through, with the warm start dropped.
   const solver::SolveReport* rep = built.ok() ? &solver_.solve(problem_) : nullptr;
+  have_plan_ = rep != nullptr && rep->status != solver::SolveStatus::kBadInput && rep->usable(o.feasibility_tol);
   if (rep == nullptr || rep->status == solver::SolveStatus::kBadInput) {
     solver_.reset();
     fallback_.apply(obs, out);
@@ -398,6 +505,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
     // executed, and the next solve starts from it.
     // After 10 failed solves in a row (1 s at 10 Hz) any feasible roll-out that moves will do.
     constexpr int kEscapeAfter = 10;
+    if (risk_escape_ && escape_without_risk(obs, out, false)) return;
     if (recovery_rollout_ && rollout_search_.best(problem_, failures_ >= kEscapeAfter, rollout_)) {
       // Still a fallback step (the optimiser failed): counted and traced as one.
       out.v_cmd = rollout_.inputs[0](0);

@@ -7,7 +7,7 @@ const std::vector<PlannerPreset>& planner_presets() {
   static const std::vector<PlannerPreset> presets = {
       {"paper-literal",
        "every solver value and rule as printed in the paper (penalties 1, fixed rho_cons, its stopping rule only, "
-       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only, no blind points)",
+       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only, no blind points, constant-velocity movers, a failed solve brakes)",
        {"mpc-best", "mpc-worst", "cmpc0", "cmpc"},
        {
            {"rho_kin", "1"},
@@ -24,6 +24,9 @@ const std::vector<PlannerPreset>& planner_presets() {
            {"remember_obstacles", "false"},
            {"blind_points", "0"},
            {"blind_remembered", "0"},
+           {"risk_reveal", "false"},
+           {"risk_escape", "false"},
+           {"predict_stop", "false"},
            {"recovery_iterations", "0"},
            {"recovery_rollout", "false"},
            {"footprint", "circle"},

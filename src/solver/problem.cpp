@@ -170,7 +170,9 @@ InputCheck ProblemSpec::validate() const {
                          "must be finite and >= 0 s^2/m", z, j),
                  require(std::isfinite(m.body_half_length) && m.body_half_length >= 0.0, "body_half_length",
                          m.body_half_length, "must be finite and >= 0 m", z, j),
-                 require(std::isfinite(m.body_offset), "body_offset", m.body_offset, "must be finite", z, j)});
+                 require(std::isfinite(m.body_offset), "body_offset", m.body_offset, "must be finite", z, j),
+                 require(m.last_step >= 1, "last_step", m.last_step, "must be >= 1", z, j),
+                 require(m.stop_time >= 0.0, "stop_time", m.stop_time, "must be >= 0 s (+inf: never stops)", z, j)});
       if (!c.ok()) return c;
     }
     c = first({require_finite(b.guidance, "guidance", z),

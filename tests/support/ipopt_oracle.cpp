@@ -340,7 +340,7 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
       // r(v)² of a speed-dependent radius: ∂²/∂v² = 2·(r'² + r·r''), r'' = 2·speed_gain2 (v > 0).
       const double v = x[index(z, k, kIv)];
       if (ci.speed_dependent() && v > 0.0) {
-        const double rk = ci.radius_at(k + 1, dt, v), rp = ci.radius_speed_slope(v);
+        const double rk = ci.radius_at(k + 1, dt, v), rp = ci.radius_speed_slope(k + 1, v);
         values[hess_slot(z, k, kIv)] += lam * 2.0 * (rp * rp + rk * 2.0 * ci.speed_gain2);
       }
     }

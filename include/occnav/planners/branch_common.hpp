@@ -128,9 +128,11 @@ void fit_to_body(const BodyShape& body, double margin, solver::MovingCircle& c);
 // moving at their obstacle's observed velocity (constant-velocity prediction, eq. Gobs), fitted
 // to `body` (fit_to_body); of an elongated box only the circles within `range` of the robot;
 // nearest surface first, at most `room` circles. Returns the first failed BranchSpec::add_obstacle
-// (ok() when all fit).
+// (ok() when all fit). With `stop_times` (one per obstacle of obs.obstacles, prediction.hpp's
+// stop_time), each mover's circles stand still from its stop time on.
 solver::InputCheck add_visible_obstacles(const Observation& obs, const std::vector<int>& order, const BodyShape& body,
-                                         double margin, int room, double range, solver::BranchSpec& b);
+                                         double margin, int room, double range, solver::BranchSpec& b,
+                                         const std::vector<double>* stop_times = nullptr);
 
 // Copies branch `z`'s predicted states s(0..N) and inputs u(0..N−1) into `t` (label and
 // probability are left to the caller).

@@ -35,6 +35,7 @@
 #include "occnav/planners/registry.hpp"
 #include "occnav/planners/reverse_manoeuvre.hpp"
 #include "occnav/planning/risk_regions.hpp"
+#include "occnav/planning/risk_reveal.hpp"
 #include "occnav/solver/consensus_solver.hpp"
 
 namespace occnav {
@@ -73,6 +74,15 @@ class CmpcPlanner final : public Planner {
   // Seeds the solver with the braking plan written into `out` by the fallback.
   void seed_braking(const Observation& obs, const Plan& out);
   void fill_plan(const Observation& obs, const solver::SolveReport& rep, Plan& out) const;
+  // Predicted sensor poses of branch z's states s(1) … s(N) for risk_reveal (risk_reveal.hpp): the
+  // last usable plan shifted by one control period, else the robot rolled straight on.
+  void predict_sight_path(const Observation& obs, int z);
+  // After a failed solve with a visible mover in range (risk_escape): the same problem solved
+  // again without its risk circles; true, with `out` filled as a fallback step, when that plan is
+  // usable.
+  // escaping: a step of an escape already under way (warm-started from its last plan).
+  bool escape_without_risk(const Observation& obs, Plan& out, bool escaping);
+  static constexpr double kEscapeHold = 2.0;  // s an escape goes on after its last plan
 
   std::string name_;
   // Resolved parameters (read once from params_).
@@ -84,6 +94,13 @@ class CmpcPlanner final : public Planner {
   double risk_v_floor_ = -1.0, risk_v_floor_ratio_ = 0.55;  // see cmpc_family_params
   double risk_r_max_ = -1.0, risk_r_max_time_ = 1.65;
   bool risk_reaction_ = false;  // risk_model = reaction
+  bool risk_reveal_ = false;    // risk_reveal: cut risk circles after the state that sees them
+  bool predict_stop_ = true;    // predict_stop: seen movers stop at the standing obstacle in their way
+  std::vector<double> stop_times_;  // per obstacle of this step's observation, s
+  bool risk_escape_ = true;     // risk_escape: a failed solve near a seen mover is re-solved without risk circles
+  bool have_plan_ = false;      // the last solve was usable (its states predict the next plan's)
+  double escape_until_ = -1.0;  // an escape (escape_without_risk) goes on until this time, s
+  std::vector<SightPose> sight_;  // predict_sight_path's output
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;
   bool recovery_rollout_ = true;  // recovery_rollout: a feasible roll-out instead of braking

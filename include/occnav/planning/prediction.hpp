@@ -3,6 +3,9 @@
 // the same calls serve both. `t` is the time ahead of the observation, s (e.g. k·dt for step k).
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "occnav/core/geometry.hpp"
 #include "occnav/planning/observation.hpp"
 
@@ -20,5 +23,16 @@ inline OrientedBox predict_box(const VisibleObstacle& o, double t) {
   b.c = predict_position(o, t);
   return b;
 }
+
+// Time after which a moving obstacle, going on at its velocity, would first touch another visible
+// obstacle that stands still, within `horizon` seconds; +inf when it touches none in that time
+// (or does not move). The prediction then holds it there: solid obstacles do not pass through one
+// another, and in a lane lined with blocks a constant velocity would otherwise send a crossing
+// mover through the row on the far side and close the whole lane for the horizon (ours; the
+// CMPC family's parameter predict_stop). Found by moving the box in steps of kStopStep along its
+// path (boxes and box parts of the other obstacles, separating axes); the time returned is that of
+// the last step clear of contact.
+inline constexpr double kStopStep = 0.05;  // m
+double stop_time(const std::vector<VisibleObstacle>& obstacles, std::size_t mover, double horizon);
 
 }  // namespace occnav

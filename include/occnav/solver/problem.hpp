@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace occnav::solver {
@@ -112,14 +113,23 @@ struct MovingCircle {
   // only when the branch's circle count is unchanged and the same slot had no identity either).
   // Does not enter the problem's arithmetic.
   std::int64_t id = -1;
+  // The centre moves at `vel` until stop_time and stands from then on (a mover predicted to stop
+  // at the obstacle in its way, planning/prediction.hpp), s; ≥ 0, +inf: never stops.
+  double stop_time = std::numeric_limits<double>::infinity();
+  // Last constrained state (risk circles cut where the plan sees them, planning/risk_reveal.hpp):
+  // the circle keeps s(1) … s(last_step) out; from s(last_step + 1) on its radius is 0, so it
+  // constrains nothing there. ≥ 1; the default constrains every state.
+  int last_step = std::numeric_limits<int>::max();
 
-  Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * (step * dt); }
+  Eigen::Vector2d centre_at(int step, double dt) const { return c0 + vel * std::min(step * dt, stop_time); }
   double radius_at(int step, double dt) const {
+    if (step > last_step) return 0.0;
     return growth > 0.0 ? std::min(r, r_start + growth * (step * dt)) : r;
   }
   bool speed_dependent() const { return speed_gain != 0.0 || speed_gain2 != 0.0; }
   // radius_at plus the speed terms at speed v (negative v counts as 0), m.
   double radius_at(int step, double dt, double v) const {
+    if (step > last_step) return 0.0;
     const double vp = v > 0.0 ? v : 0.0;
     return radius_at(step, dt) + (speed_gain + speed_gain2 * vp) * vp;
   }
@@ -139,6 +149,8 @@ struct MovingCircle {
   }
   // d radius / d v at speed v (0 for v ≤ 0), s.
   double radius_speed_slope(double v) const { return v > 0.0 ? speed_gain + 2.0 * speed_gain2 * v : 0.0; }
+  // d radius / d v of state s(step): 0 past last_step.
+  double radius_speed_slope(int step, double v) const { return step > last_step ? 0.0 : radius_speed_slope(v); }
 };
 
 // One branch z: its constraint set and its consensus weight.

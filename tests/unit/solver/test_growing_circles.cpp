@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace occnav::solver {
@@ -178,6 +179,45 @@ TEST(WarmStart, HeadingWrapOfTheMeasuredStateIsUnwrapped) {
   EXPECT_TRUE(r.converged);
   for (int k = 1; k <= q.horizon; ++k) EXPECT_LT(std::abs(s.state(0, k)(2) - q.s0(2)), 0.5) << "k = " << k;
   EXPECT_NEAR(s.state(0, q.horizon)(0), end_first(0), 1.0);
+}
+
+TEST(CutCircle, StatesPastLastStepAreFreeOfIt) {
+  // The straight run s(j) = (0.25·j, 0) against a fixed circle of radius 10 at (3, 0): it
+  // penetrates by 10 − |3 − 0.25j|, most at j = 12 (10). Cut after s(4), the largest penetration
+  // is that of j = 4: 10 − 2 = 8; past it the radius is 0 (speed terms included).
+  ProblemSpec p = testing::straight_run();
+  MovingCircle c;
+  c.c0 = {3.0, 0.0};
+  c.r = 10.0;
+  c.speed_gain = 0.5;
+  c.last_step = 4;
+  ASSERT_TRUE(p.branches[0].add_risk(c).ok());
+  EXPECT_DOUBLE_EQ(c.radius_at(4, 0.25, 2.0), 10.0 + 0.5 * 2.0);
+  EXPECT_DOUBLE_EQ(c.radius_at(5, 0.25, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(c.radius_speed_slope(5, 2.0), 0.0);
+  StageVec x[kMaxHorizon];
+  for (int k = 0; k < p.horizon; ++k) x[k] << 0.0, 0.0, 0.25 * (k + 1), 0.0, 0.0;  // v = 0: no speed term
+  EXPECT_NEAR(feasibility(p, 0, x).circle, 8.0, 1e-12);
+  p.branches[0].circles[0].last_step = 0;
+  EXPECT_FALSE(p.validate().ok());
+}
+
+TEST(StoppedMover, CentreMovesUntilItsStopTimeAndStandsAfter) {
+  MovingCircle c;
+  c.c0 = {0.0, 3.0};
+  c.vel = {0.0, -1.0};
+  c.stop_time = 1.0;
+  // t = 0.5 s: (0, 2.5); t = 1 s and later: (0, 2).
+  EXPECT_DOUBLE_EQ(c.centre_at(2, 0.25).y(), 2.5);
+  EXPECT_DOUBLE_EQ(c.centre_at(4, 0.25).y(), 2.0);
+  EXPECT_DOUBLE_EQ(c.centre_at(20, 0.25).y(), 2.0);
+  c.stop_time = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(c.centre_at(20, 0.25).y(), -2.0);
+  ProblemSpec p = testing::straight_run();
+  c.stop_time = -0.1;
+  c.r = 0.5;
+  ASSERT_TRUE(p.branches[0].add_obstacle(c).ok());
+  EXPECT_FALSE(p.validate().ok());
 }
 
 }  // namespace
