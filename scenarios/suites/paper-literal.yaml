@@ -11,6 +11,14 @@ description: Table I with the paper's printed solver settings (PLANNER@paper-lit
 planners: [control-tree, mpc-best@paper-literal, mpc-worst@paper-literal, cmpc0@paper-literal, cmpc@paper-literal]
 scenarios:
   - file: ../paper.yaml
+  # 10 obstacle-dense scenes of the paper's Fig. 3 kind:
+  # rows of 1.5 m blocks on both sides of a 3–6 m lane from x = 14 m (entered at ≈ 8 s), three
+  # occluders jutting into it, each hiding a mover that crosses the lane at 0.6–1.0 m/s once the
+  # robot is within 2 m (include/occnav/scenegen/dense_generator.hpp).
+  - generate:
+      family: dense
+      count: 10
+      first_seed: 1
   - generate:
       family: crossing
       count: 10

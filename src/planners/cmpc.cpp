@@ -110,11 +110,11 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"remember_obstacles", K::kBool, 1.0, "", 0, 1, {},
        "remember static obstacles seen in the last memory_time seconds while out of view (false: the paper's visible-only input; README, Robustness)"},
       {"memory_time", K::kNumber, 30.0, "s", 0.0, 3600.0, {}, "how long a remembered obstacle is kept after it was last seen"},
-      {"blind_points", K::kInteger, 0.0, "", 0, 8, {},
+      {"blind_points", K::kInteger, 2.0, "", 0, 8, {},
        "risk circles at the nearest never-seen space hidden behind obstacles and now out of the field of view, where "
        "a hidden obstacle is not seen when it leaves (0: the paper's shadows of visible occluders only; seen_space.hpp, "
        "README, Robustness)"},
-      {"blind_remembered", K::kInteger, 0.0, "", 0, 8, {},
+      {"blind_remembered", K::kInteger, 2.0, "", 0, 8, {},
        "risk circles (reachable sets) around the nearest remembered obstacles of a mover's size out of the field of "
        "view, which may start to move unseen (0: remembered obstacles stay static; seen_space.hpp)"},
       {"blind_model", K::kChoice, std::string("reaction"), "", 0, 0, {"reaction", "reachable", "risk_model"},
@@ -180,8 +180,10 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.blind_reachable = p.choice("blind_model") != "risk_model";
   blind_reaction_ = p.choice("blind_model") == "reaction";
   SeenSpaceParams sp;
-  sp.points = p.integer("blind_points");
-  sp.remembered_points = p.integer("blind_remembered");
+  // Blind circles exist only in branches with risk regions (v_obs,max > 0): without one, no grid.
+  const bool any_risk = std::any_of(branch_vobs_.begin(), branch_vobs_.end(), [](double v) { return v > 0.0; });
+  sp.points = any_risk ? p.integer("blind_points") : 0;
+  sp.remembered_points = any_risk ? p.integer("blind_remembered") : 0;
   seen_ = SeenSpace(sp);
   risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, shared_.safety_margin + 0.05);
 

@@ -12,7 +12,8 @@ namespace {
 
 constexpr std::int32_t kNoCell = std::numeric_limits<std::int32_t>::min();
 
-std::int32_t wrap_index(std::int32_t i, int n) {
+inline std::int32_t wrap_index(std::int32_t i, int n) {
+  if ((n & (n - 1)) == 0) return i & (n - 1);  // a power of two: the mask is the modulo (also below 0)
   const std::int32_t m = i % n;
   return m < 0 ? m + n : m;
 }
@@ -24,6 +25,7 @@ bool full_view(double fov) { return fov >= 2.0 * kPi - 1e-9; }
 SeenSpace::SeenSpace(SeenSpaceParams p) : params_(p) {
   params_.cell = std::max(params_.cell, 0.05);
   params_.window = std::max(params_.window, 8);
+  inv_cell_ = 1.0 / params_.cell;  // exact for a power-of-two cell such as the default 0.5 m
 }
 
 void SeenSpace::clear() {
@@ -33,18 +35,21 @@ void SeenSpace::clear() {
   looked_ = false;
 }
 
-std::int32_t SeenSpace::index_of(double x) const {
-  // Clamped so that no coordinate converts out of range (the cells there alias, harmlessly).
-  return static_cast<std::int32_t>(std::clamp(std::floor(x / params_.cell), -1e9, 1e9));
+inline std::int32_t SeenSpace::index_of(double x) const {
+  // Clamped so that no coordinate converts out of range (the cells there alias, harmlessly);
+  // floor by truncation and a correction (the same value as std::floor, without the call).
+  const double q = std::clamp(x * inv_cell_, -1e9, 1e9);
+  const auto t = static_cast<std::int32_t>(q);
+  return static_cast<double>(t) > q ? t - 1 : t;
 }
 
-const SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) const {
+inline const SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) const {
   const int n = params_.window;
   return cells_[static_cast<std::size_t>(wrap_index(iy, n)) * static_cast<std::size_t>(n) +
                 static_cast<std::size_t>(wrap_index(ix, n))];
 }
 
-SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) {
+inline SeenSpace::Cell& SeenSpace::slot(std::int32_t ix, std::int32_t iy) {
   return const_cast<Cell&>(static_cast<const SeenSpace&>(*this).slot(ix, iy));
 }
 
@@ -56,7 +61,7 @@ std::uint8_t SeenSpace::state(std::int32_t ix, std::int32_t iy) const {
 
 bool SeenSpace::seen_cell(std::int32_t ix, std::int32_t iy) const { return state(ix, iy) == kSeen; }
 
-void SeenSpace::mark(std::int32_t ix, std::int32_t iy, std::uint8_t st) {
+inline void SeenSpace::mark(std::int32_t ix, std::int32_t iy, std::uint8_t st) {
   Cell& c = slot(ix, iy);
   if (c.ix != ix || c.iy != iy) {
     if (c.state == kSeen) --seen_count_;  // the old cell leaves the window
@@ -96,7 +101,14 @@ void SeenSpace::update(const Observation& obs) {
                                    : obs.pose.theta - 0.5 * fov + fov * b / (n_rays - 1);
     const Vec2 d{std::cos(phi), std::sin(phi)};
     double depth = reach;
-    for (int k : near_) depth = ray_obstacle_entry(p, d, obs.obstacles[static_cast<std::size_t>(k)], 0.0, depth);
+    for (int k : near_) {
+      const VisibleObstacle& o = obs.obstacles[static_cast<std::size_t>(k)];
+      // A ray that misses the bounding circle, or meets it only past `depth`, leaves depth as it is.
+      const Vec2 w = o.bound.c - p;
+      const double along = dot(w, d);
+      if (along < -o.bound.r || along - o.bound.r > depth || std::abs(cross(d, w)) > o.bound.r) continue;
+      depth = ray_obstacle_entry(p, d, o, 0.0, depth);
+    }
     // Seen up to the first obstacle where the ray passes within a quarter cell of the cell's
     // centre (so a seen cell's centre is, to that tolerance, visible); in the obstacle's shadow
     // from there to the range.

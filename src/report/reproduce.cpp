@@ -303,10 +303,13 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   }
   r += "\n\nThe paper's numbers come from one Gazebo scenario and are quoted from its Tables I and II. Ours come from "
        "the paper-like scenario `scenarios/paper.yaml` (one episode per row, plain values, directly comparable) and "
-       "from generated scenes (`occnav generate --family NAME`; the suites use the `crossing` family, the paper's kind "
-       "of scene: a route past occluder/mover pairs on alternate sides with room to swing out, placement, offsets, "
-       "speeds and the other blocks drawn per seed; means with 95% Student-t intervals, collisions with Wilson 95% "
-       "intervals). \"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, docs/DESIGN.md §4).\n\n";
+       "from generated scenes (`occnav generate --family NAME`; means with 95% Student-t intervals, collisions with "
+       "Wilson 95% intervals). Two families: `dense`, the paper's obstacle-dense area (Section V-A, Fig. 3: rows of "
+       "1.5 m blocks on both sides of a 3–6 m lane, occluders jutting into it, each hiding a mover that crosses the "
+       "lane once the robot is within 2 m and stops short of the far row), and `crossing`, a route past "
+       "occluder/mover pairs on alternate sides with room to swing out (the scenes of earlier versions of this "
+       "report). Placement, offsets, speeds and the other blocks are drawn per seed, without regard to any planner. "
+       "\"Max Lat. Vel. Variance\" is `lat_vel_range` (max − min lateral velocity, docs/DESIGN.md §4).\n\n";
 
   for (const auto& part : parts) {
     const bool t1 = part.layout == TableLayout::kComparison;

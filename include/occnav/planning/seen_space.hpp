@@ -44,7 +44,7 @@ namespace occnav {
 
 struct SeenSpaceParams {
   double cell = 0.5;    // edge of a grid cell, m
-  int window = 192;     // cells per side of the ring buffer (96 m at 0.5 m)
+  int window = 256;     // cells per side of the ring buffer (128 m at 0.5 m; a power of two wraps by a mask)
   int points = 2;       // most blind hiding points returned from the seen-space frontier
   int remembered_points = 2;  // most remembered obstacles returned as blind points
   double reach = 10.0;  // search radius around the robot's centre, m
@@ -99,6 +99,7 @@ class SeenSpace {
   void frontier_points(const Observation& obs, Vec2 heading, double fov, double reach, std::vector<BlindPoint>& out) const;
 
   SeenSpaceParams params_;
+  double inv_cell_ = 2.0;  // 1 / params_.cell
   std::vector<Cell> cells_;
   std::size_t seen_count_ = 0;
   bool looked_ = false;  // the first update (all around) is done

@@ -39,7 +39,7 @@ EpisodeResult run(const std::string& planner, std::vector<std::pair<std::string,
 
 TEST(BlindPoints, GuardAMoverThatLeavesUnseenSpaceOutsideANarrowView) {
   for (const char* planner : {"mpc-worst", "cmpc"}) {
-    const EpisodeResult off = run(planner, {});
+    const EpisodeResult off = run(planner, {{"blind_points", "0"}, {"blind_remembered", "0"}});
     const EpisodeResult on = run(planner, {{"blind_points", "2"}, {"blind_remembered", "2"}});
     ASSERT_EQ(off.status, "ok");
     ASSERT_EQ(on.status, "ok");

@@ -145,8 +145,8 @@ TEST_F(Browser, TablesMatchTheDatabase) {
     }
     EXPECT_EQ(row_index, j["rows"].size()) << part << " " << family;
   }
-  // Table I and II, each on the paper's scenario and one generated family.
-  EXPECT_EQ(tables, 4);
+  // Table I and II, each on the paper's scenario and the two generated families (dense, crossing).
+  EXPECT_EQ(tables, 6);
   EXPECT_GE(cells, 4 * 4 * 5);
 }
 
