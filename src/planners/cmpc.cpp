@@ -84,6 +84,9 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"risk_escape", K::kBool, 1.0, "", 0, 1, {},
        "when a solve fails while a moving obstacle is in view and in range, solve the step again without risk "
        "circles and execute that plan if it is usable (a seen mover outranks a hypothetical one; false: brake)"},
+      {"escape_hold", K::kNumber, 0.0, "s", 0.0, 60.0, {},
+       "after an escape plan (risk_escape), the next steps skip the solve with risk circles for this long while a "
+       "mover is in range (0: every step tries the risk circles first)"},
       {"risk_hiding_room", K::kBool, 1.0, "", 0, 1, {},
        "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
        "room are skipped (false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
@@ -162,6 +165,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.hiding_room = p.boolean("risk_hiding_room");
   risk_reveal_ = p.boolean("risk_reveal");
   risk_escape_ = p.boolean("risk_escape");
+  escape_hold_ = p.number("escape_hold");
   predict_stop_ = p.boolean("predict_stop");
   risk_params_.hidden_inscribed = p.number("risk_hidden_size") > 0.0 ? 0.5 * p.number("risk_hidden_size") : 0.0;
   risk_v_floor_ = p.number("risk_v_floor");
@@ -291,7 +295,7 @@ bool CmpcPlanner::escape_without_risk(const Observation& obs, Plan& out, bool es
     escape_until_ = -1.0;
     return false;
   }
-  escape_until_ = obs.t + kEscapeHold;
+  escape_until_ = obs.t + escape_hold_ - 1e-9;
   out.risk_regions.clear();
   out.occluded_regions.clear();
   fill_plan(obs, rep, out);
@@ -475,7 +479,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
 
   solver::InputCheck built = build_problem(obs, guide);
   // Escaping a seen mover (escape_without_risk): the next steps go on without risk circles while
-  // one is in range, for kEscapeHold after the last escape plan.
+  // one is in range, for escape_hold after the last escape plan.
   if (built.ok() && risk_escape_ && obs.t <= escape_until_) {
     if (escape_without_risk(obs, out, true)) {
       note_outcome(true);

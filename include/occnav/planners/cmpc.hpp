@@ -82,7 +82,6 @@ class CmpcPlanner final : public Planner {
   // usable.
   // escaping: a step of an escape already under way (warm-started from its last plan).
   bool escape_without_risk(const Observation& obs, Plan& out, bool escaping);
-  static constexpr double kEscapeHold = 2.0;  // s an escape goes on after its last plan
 
   std::string name_;
   // Resolved parameters (read once from params_).
@@ -100,6 +99,7 @@ class CmpcPlanner final : public Planner {
   bool risk_escape_ = true;     // risk_escape: a failed solve near a seen mover is re-solved without risk circles
   bool have_plan_ = false;      // the last solve was usable (its states predict the next plan's)
   double escape_until_ = -1.0;  // an escape (escape_without_risk) goes on until this time, s
+  double escape_hold_ = 0.0;    // escape_hold, s
   std::vector<SightPose> sight_;  // predict_sight_path's output
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;
