@@ -47,7 +47,7 @@ occnav_unit_tests(sim occnav_sim)
 occnav_unit_tests(planning occnav_planners)
 occnav_unit_tests(solver occnav_test_support)
 occnav_unit_tests(planners occnav_planners)
-occnav_unit_tests(episode occnav_episode)
+occnav_unit_tests(episode occnav_episode occnav_scenegen)  # the escape test runs a generated dense scene
 occnav_unit_tests(scenegen occnav_scenegen)
 occnav_unit_tests(sweep occnav_sweep occnav_report)  # the run tests read their databases back through report/table and check
 occnav_unit_tests(render occnav_render)

@@ -299,11 +299,7 @@ bool CmpcPlanner::escape_without_risk(const Observation& obs, Plan& out, bool es
   out.risk_regions.clear();
   out.occluded_regions.clear();
   fill_plan(obs, rep, out);
-  const int pick = pick_executed_branch();
-  out.executed_branch = std::max(pick, 0);
-  const solver::Input u0 = pick >= 0 ? solver::Input(solver_.input(pick, 0)) : branch::weighted_first_input(solver_, problem_);
-  out.v_cmd = u0(0);
-  out.omega_cmd = u0(1);
+  const int pick = apply_first_input(out);
   // Still a fallback step (the full problem failed): counted and traced as one.
   out.status = PlanStatus::kFallback;
   out.telemetry.fallback = true;
@@ -426,6 +422,15 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
   return {};
 }
 
+int CmpcPlanner::apply_first_input(Plan& out) const {
+  const int pick = pick_executed_branch();
+  out.executed_branch = std::max(pick, 0);
+  const solver::Input u0 = pick >= 0 ? solver::Input(solver_.input(pick, 0)) : branch::weighted_first_input(solver_, problem_);
+  out.v_cmd = u0(0);
+  out.omega_cmd = u0(1);
+  return pick;
+}
+
 int CmpcPlanner::pick_executed_branch() const {
   const int n = static_cast<int>(branch_vobs_.size());
   if (n == 1) return 0;
@@ -530,12 +535,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
 
   // Executed control: the first input of the consensus segment (weighted mean of u_z(0)), or the
   // branch the rule picks when there is no consensus.
-  const int pick = pick_executed_branch();
-  out.executed_branch = std::max(pick, 0);
-  const solver::Input u0 = pick >= 0 ? solver::Input(solver_.input(pick, 0))
-                                      : branch::weighted_first_input(solver_, problem_);
-  out.v_cmd = u0(0);
-  out.omega_cmd = u0(1);
+  const int pick = apply_first_input(out);
   out.status = rep->converged ? PlanStatus::kConverged : PlanStatus::kMaxIterations;
   // Held: crawling below a fifth of the reference speed, and commanded to.
   const double held_speed = 0.2 * branch::nominal_v_ref(obs, shared_.v_ref_param);

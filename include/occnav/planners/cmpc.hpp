@@ -67,6 +67,9 @@ class CmpcPlanner final : public Planner {
   // Fills problem_; the first circle that did not fit, if any (then problem_ is not to be solved).
   solver::InputCheck build_problem(const Observation& obs, const GuidanceResult& guide);
   int pick_executed_branch() const;
+  // Writes the executed first input of the last solve into `out` (the consensus segment's, or the
+  // picked branch's); returns pick_executed_branch().
+  int apply_first_input(Plan& out) const;
   // Recovery bookkeeping after a solve: ok = the plan was usable, held = it keeps the robot at rest.
   void note_outcome(bool ok, bool held = false);
   // Factor on v_obs,max at the current relaxation level (1 at level 0).
