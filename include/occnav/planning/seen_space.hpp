@@ -31,7 +31,8 @@
 //     `reach`, at their centres with their own bounding radius.
 // The planner turns each into a risk circle: compute_blind_risk_regions in risk_regions.hpp.
 // None of it is the paper's; the CMPC family's parameters blind_points and blind_remembered
-// (default 0: off) enable it, and README, Robustness, gives what it changes.
+// (default 2 each; 0 and the paper-literal preset turn it off) set it, and README ("Seen movers
+// and blind points", Robustness) gives what it changes.
 #pragma once
 
 #include <cstdint>
