@@ -14,8 +14,14 @@ function(occnav_unit_tests layer lib)
   target_compile_definitions(test_${layer} PRIVATE OCCNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              OCCNAV_BINARY="$<TARGET_FILE:occnav>")
   if(OCCNAV_SANITIZE)
+    # The end-to-end `occnav reproduce` runs of the cli and report tests (27 dense and crossing
+    # episodes each) take 15–25 min under ASan+UBSan on 2 cores, past the pass's 20 min default.
+    set(timeout 1200)
+    if(layer STREQUAL "cli" OR layer STREQUAL "report")
+      set(timeout 2700)
+    endif()
     # Third-party leaks only (tests/sanitizers/lsan.supp says which and why).
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit ENVIRONMENT
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit TIMEOUT ${timeout} ENVIRONMENT
                          "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0")
   else()
     gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

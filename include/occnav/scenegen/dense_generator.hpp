@@ -25,7 +25,8 @@
 // Every scene returned has passed the checks all generated scenes pass (a collision-free passage
 // exists at the start inside the inner rows' band, every mover is hidden from the start pose,
 // validate_scenario accepts it), and one more: a collision-free passage also exists with every
-// mover where it stops, so a robot that waits or brakes for a mover can still get through. The
+// mover where it stops (both checks for a disc of the robot's width, passage_exists in
+// generator.hpp: a car's length and turning radius may still not fit the passage left). The
 // scene is a pure function of (params, seed); placement retries deterministically; nothing in it
 // depends on a planner.
 #pragma once
