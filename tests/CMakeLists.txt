@@ -14,8 +14,9 @@ function(occnav_unit_tests layer lib)
   target_compile_definitions(test_${layer} PRIVATE OCCNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                              OCCNAV_BINARY="$<TARGET_FILE:occnav>")
   if(OCCNAV_SANITIZE)
-    # The end-to-end `occnav reproduce` runs of the cli and report tests (27 dense and crossing
-    # episodes each) take 15–25 min under ASan+UBSan on 2 cores, past the pass's 20 min default.
+    # The end-to-end `occnav reproduce --quick --scenes 2` runs of the cli and report tests (45
+    # episodes each, 18 of them dense) took 784 s and 760 s side by side under ASan+UBSan on 2
+    # cores, and longer on a shared machine: too close to the pass's 1200 s default.
     set(timeout 1200)
     if(layer STREQUAL "cli" OR layer STREQUAL "report")
       set(timeout 2700)

@@ -84,9 +84,6 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"risk_escape", K::kBool, 1.0, "", 0, 1, {},
        "when a solve fails while a moving obstacle is in view and in range, solve the step again without risk "
        "circles and execute that plan if it is usable (a seen mover outranks a hypothetical one; false: brake)"},
-      {"escape_hold", K::kNumber, 0.0, "s", 0.0, 60.0, {},
-       "after an escape plan (risk_escape), the next steps skip the solve with risk circles for this long while a "
-       "mover is in range (0: every step tries the risk circles first)"},
       {"risk_hiding_room", K::kBool, 1.0, "", 0, 1, {},
        "centre risk circles where a hidden obstacle fits, before the line enters another obstacle; regions without "
        "room are skipped (false: the tangent points of eq. (centers); README, Obstacle-dense scenes)"},
@@ -165,7 +162,6 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   risk_params_.hiding_room = p.boolean("risk_hiding_room");
   risk_reveal_ = p.boolean("risk_reveal");
   risk_escape_ = p.boolean("risk_escape");
-  escape_hold_ = p.number("escape_hold");
   predict_stop_ = p.boolean("predict_stop");
   risk_params_.hidden_inscribed = p.number("risk_hidden_size") > 0.0 ? 0.5 * p.number("risk_hidden_size") : 0.0;
   risk_v_floor_ = p.number("risk_v_floor");
@@ -220,7 +216,6 @@ void CmpcPlanner::do_reset(std::uint64_t /*seed*/) {
   reverse_.reset();
   seen_.clear();
   have_plan_ = false;
-  escape_until_ = -1.0;
   failures_ = 0;
   successes_ = 0;
   held_ = 0;
@@ -273,29 +268,30 @@ void CmpcPlanner::seed_braking(const Observation& obs, const Plan& out) {
   solver_.seed_rollout(seed_.data(), shared_.horizon);
 }
 
-bool CmpcPlanner::escape_without_risk(const Observation& obs, Plan& out, bool escaping) {
-  // Only a mover that is in view, not a remembered block, within the obstacle range.
+bool CmpcPlanner::escape_without_risk(const Observation& obs, Plan& out) {
+  // A seen mover within the obstacle range: in view, or tracked since it left the view
+  // (obstacle_memory.hpp: remembered static blocks do not count).
   bool mover = false;
   for (const VisibleObstacle& o : obs.obstacles)
-    if (!o.remembered && norm(o.velocity) > 0.05 && distance(o.box.c, obs.pose.p) <= shared_.obstacle_range) mover = true;
+    if (!o.remembered && norm(o.velocity) > kEscapeMoverSpeed && distance(o.box.c, obs.pose.p) <= shared_.obstacle_range)
+      mover = true;
   bool any_risk = false;
   for (int z = 0; z < problem_.n_branches; ++z) any_risk = any_risk || problem_.branches[z].n_risk > 0;
   if (!mover || !any_risk) return false;
+  // The risk circles leave problem_ for the rest of this step: should this solve fail too, the
+  // roll-out search after it also works on the problem without them.
   for (int z = 0; z < problem_.n_branches; ++z) {
     problem_.branches[z].n_risk = 0;
     branch_risk_[z].clear();
   }
-  // From the last escape plan while escaping, else cold (never from the failed iterate); the full
-  // iteration budget, not the recovery bound.
-  if (!escaping) solver_.reset();
+  // Cold (never from the failed iterate), with the full iteration budget, not the recovery bound.
+  solver_.reset();
   solver_.options().max_iterations = max_iterations_;
   const solver::SolveReport& rep = solver_.solve(problem_);
   if (rep.status == solver::SolveStatus::kBadInput || !rep.usable(solver_.options().feasibility_tol)) {
     solver_.reset();
-    escape_until_ = -1.0;
     return false;
   }
-  escape_until_ = obs.t + escape_hold_ - 1e-9;
   out.risk_regions.clear();
   out.occluded_regions.clear();
   fill_plan(obs, rep, out);
@@ -482,17 +478,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
     return;
   }
 
-  solver::InputCheck built = build_problem(obs, guide);
-  // Escaping a seen mover (escape_without_risk): the next steps go on without risk circles while
-  // one is in range, for escape_hold after the last escape plan.
-  if (built.ok() && risk_escape_ && obs.t <= escape_until_) {
-    if (escape_without_risk(obs, out, true)) {
-      note_outcome(true);
-      return;
-    }
-    escape_until_ = -1.0;
-    built = build_problem(obs, guide);  // the risk circles back
-  }
+  const solver::InputCheck built = build_problem(obs, guide);
   solver::SolverOptions& o = solver_.options();
   // Bounded effort while recovering from a failed solve (the next solve starts from the braking plan).
   o.max_iterations = failures_ > 0 && recovery_iterations_ > 0 ? std::min(max_iterations_, recovery_iterations_)
@@ -516,7 +502,7 @@ void CmpcPlanner::do_plan(const Observation& obs, Plan& out) {
     // executed, and the next solve starts from it.
     // After 10 failed solves in a row (1 s at 10 Hz) any feasible roll-out that moves will do.
     constexpr int kEscapeAfter = 10;
-    if (risk_escape_ && escape_without_risk(obs, out, false)) return;
+    if (risk_escape_ && escape_without_risk(obs, out)) return;
     if (recovery_rollout_ && rollout_search_.best(problem_, failures_ >= kEscapeAfter, rollout_)) {
       // Still a fallback step (the optimiser failed): counted and traced as one.
       out.v_cmd = rollout_.inputs[0](0);

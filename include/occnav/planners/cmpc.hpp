@@ -80,11 +80,13 @@ class CmpcPlanner final : public Planner {
   // Predicted sensor poses of branch z's states s(1) … s(N) for risk_reveal (risk_reveal.hpp): the
   // last usable plan shifted by one control period, else the robot rolled straight on.
   void predict_sight_path(const Observation& obs, int z);
-  // After a failed solve with a visible mover in range (risk_escape): the same problem solved
-  // again without its risk circles; true, with `out` filled as a fallback step, when that plan is
-  // usable.
-  // escaping: a step of an escape already under way (warm-started from its last plan).
-  bool escape_without_risk(const Observation& obs, Plan& out, bool escaping);
+  // After a failed solve with a seen mover in range (risk_escape): the same problem solved again
+  // without its risk circles; true, with `out` filled as a fallback step, when that plan is
+  // usable. Each failed step tries the risk circles first (holding the escape for 0.5–2 s after
+  // an escape plan measured worse on the dense family: 3/2/3 mover collisions against 0/0/3).
+  bool escape_without_risk(const Observation& obs, Plan& out);
+  // Speed above which an obstacle counts as a mover for the escape, m/s.
+  static constexpr double kEscapeMoverSpeed = 0.05;
 
   std::string name_;
   // Resolved parameters (read once from params_).
@@ -101,8 +103,6 @@ class CmpcPlanner final : public Planner {
   std::vector<double> stop_times_;  // per obstacle of this step's observation, s
   bool risk_escape_ = true;     // risk_escape: a failed solve near a seen mover is re-solved without risk circles
   bool have_plan_ = false;      // the last solve was usable (its states predict the next plan's)
-  double escape_until_ = -1.0;  // an escape (escape_without_risk) goes on until this time, s
-  double escape_hold_ = 0.0;    // escape_hold, s
   std::vector<SightPose> sight_;  // predict_sight_path's output
   int max_iterations_ = 300;
   int recovery_iterations_ = 60;

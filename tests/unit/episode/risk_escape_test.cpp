@@ -50,7 +50,8 @@ Poisoned run_poisoned(const Scenario& s, int step, bool escape) {
 }
 
 TEST(RiskEscape, AFailedSolveBesideASeenMoverIsSolvedAgainWithoutRiskCircles) {
-  const Scenario s = generate_dense(DenseParams{}, 2);
+  Scenario s = generate_dense(DenseParams{}, 2);
+  s.sim.time_limit = 12.0;  // past the first step with a seen mover (9.8 s)
   const int k = first_mover_step(s);
   ASSERT_GE(k, 0) << "no step with a seen mover and risk circles";
   const Poisoned on = run_poisoned(s, k, true);
