@@ -117,6 +117,10 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"blind_remembered", K::kInteger, 2.0, "", 0, 8, {},
        "risk circles (reachable sets) around the nearest remembered obstacles of a mover's size out of the field of "
        "view, which may start to move unseen (0: remembered obstacles stay static; seen_space.hpp)"},
+      {"path_corridor", K::kNumber, 1.5, "m", 0.0, 100.0, {},
+       "half-width of the soft corridor around a bending reference path (3+ points) that planned states keep to, "
+       "priced by w_path (0: off, the paper's C_guide at s(N) only; path_corridor.hpp, README)"},
+      {"w_path", K::kNumber, 10.0, "", 0.0, 1e6, {}, "weight of the corridor's cost per state and squared metre outside"},
       {"blind_model", K::kChoice, std::string("reaction"), "", 0, 0, {"reaction", "reachable", "risk_model"},
        "circles of blind_points: reachable sets growing at v_obs,max for at most T_r = control period + "
        "v_ref/max_decel (reaction), without that bound (reachable), or as risk_model (risk_regions.hpp)"},
@@ -185,6 +189,10 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   sp.points = any_risk ? p.integer("blind_points") : 0;
   sp.remembered_points = any_risk ? p.integer("blind_remembered") : 0;
   seen_ = SeenSpace(sp);
+  PathCorridorParams cp;
+  cp.half_width = p.number("path_corridor");
+  cp.weight = p.number("w_path");
+  corridor_ = PathCorridor(cp);
   risk_params_.containment_clearance = std::max(risk_params_.containment_clearance, shared_.safety_margin + 0.05);
 
   solver::SolverOptions& o = solver_.options();
@@ -318,15 +326,43 @@ void CmpcPlanner::predict_sight_path(const Observation& obs, int z) {
   // The last plan's s(k + shift), linearly interpolated, held at s(N).
   const double shift = shared_.shift_for(obs.control_period);
   for (int k = 1; k <= n; ++k) {
-    const double at = std::min(static_cast<double>(n), k + shift);
-    const int i0 = std::min(static_cast<int>(std::floor(at)), n);
-    const int i1 = std::min(i0 + 1, n);
-    const double w = at - i0;
-    const solver::State a = solver_.state(z, i0), b = solver_.state(z, i1);
-    const double theta = a(2) + w * (b(2) - a(2));
-    const Vec2 h{std::cos(theta), std::sin(theta)};
-    sight_[static_cast<std::size_t>(k - 1)] = {Vec2{a(0) + w * (b(0) - a(0)), a(1) + w * (b(1) - a(1))} + h * offset, theta};
+    const solver::State s = shifted_plan_state(z, k, shift);
+    const Vec2 h{std::cos(s(2)), std::sin(s(2))};
+    sight_[static_cast<std::size_t>(k - 1)] = {Vec2{s(0), s(1)} + h * offset, s(2)};
   }
+}
+
+solver::State CmpcPlanner::shifted_plan_state(int z, int k, double shift) const {
+  const int n = shared_.horizon;
+  const double at = std::min(static_cast<double>(n), k + shift);
+  const int i0 = std::min(static_cast<int>(std::floor(at)), n);
+  const int i1 = std::min(i0 + 1, n);
+  const double w = at - i0;
+  const solver::State a = solver_.state(z, i0), b = solver_.state(z, i1);
+  return {a(0) + w * (b(0) - a(0)), a(1) + w * (b(1) - a(1)), a(2) + w * (b(2) - a(2))};
+}
+
+void CmpcPlanner::fill_keep_in(const Observation& obs, int z, solver::BranchSpec& b) const {
+  const int n = problem_.horizon;
+  const double dt = problem_.dt;
+  const double shift = shared_.shift_for(obs.control_period);
+  // How far along the path a state k + 1 steps ahead may be: at the speed limit, plus 2 m.
+  const double v_fast = std::max(obs.robot->max_speed, problem_.v_ref);
+  const Vec2 s0{problem_.s0(0), problem_.s0(1)};
+  const Vec2 h{std::cos(problem_.s0(2)), std::sin(problem_.s0(2))};
+  for (int k = 0; k < n; ++k) {
+    // The warm start's point of s(k+1): the last usable plan's s(k + 1 + shift), linearly
+    // interpolated and held at s(N); without one, straight on at the measured speed.
+    Vec2 q = s0 + h * (std::max(obs.v, 0.0) * (k + 1) * dt);
+    if (have_plan_) {
+      const solver::State sk = shifted_plan_state(z, k + 1, shift);
+      q = {sk(0), sk(1)};
+    }
+    const KeepInHalfPlane row = corridor_.row(q, v_fast * (k + 1) * dt + 2.0);
+    b.keep_in[static_cast<std::size_t>(k)].a = Eigen::Vector2d(row.a.x, row.a.y);
+    b.keep_in[static_cast<std::size_t>(k)].b = row.b;
+  }
+  b.keep_in_weight = corridor_.params().weight;
 }
 
 solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const GuidanceResult& guide) {
@@ -369,10 +405,15 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
       if (norm(obs.obstacles[static_cast<std::size_t>(idx)].velocity) > 0.0)
         stop_times_[static_cast<std::size_t>(idx)] = stop_time(obs.obstacles, static_cast<std::size_t>(idx), problem_.horizon * problem_.dt);
 
+  // The bending reference path's corridor (path_corridor.hpp), from the solver's planned point.
+  const bool corridor = corridor_.applies(obs.reference_path);
+  if (corridor) corridor_.update_progress(*obs.reference_path, Vec2{problem_.s0(0), problem_.s0(1)}, obs.step == 0);
+
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
     b = solver::BranchSpec{};
     b.guidance = Eigen::Vector2d(target.x, target.y);
+    if (corridor) fill_keep_in(obs, z, b);
     b.consensus_weight = 1.0;  // eq. (consensus update): the plain mean over N_z branches
     // Risk circles of this branch's v_obs,max (eqs. centers, risk_radius).
     branch_risk_[z].clear();

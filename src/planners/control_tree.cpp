@@ -6,6 +6,7 @@
 #include <string>
 
 #include "occnav/core/rng.hpp"
+#include "occnav/planning/polyline.hpp"
 
 namespace occnav {
 
@@ -13,20 +14,6 @@ namespace {
 
 // Occluded regions considered when looking for the nearest ones that still carry an open hypothesis.
 constexpr int kCandidateRegions = 16;
-
-// Distance from `p` to a polyline (its first point when it has one point), m; +inf when empty.
-double distance_to_polyline(const std::vector<Vec2>* path, Vec2 p) {
-  if (path == nullptr || path->empty()) return std::numeric_limits<double>::infinity();
-  const std::vector<Vec2>& q = *path;
-  double best = distance(p, q.front());
-  for (std::size_t i = 1; i < q.size(); ++i) {
-    const Vec2 a = q[i - 1], ab = q[i] - q[i - 1];
-    const double len2 = squared_norm(ab);
-    const double t = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, distance(p, a + ab * t));
-  }
-  return best;
-}
 
 std::string branch_label(unsigned mask, int n) {
   if (n == 0) return "no hidden obstacle";
@@ -238,7 +225,7 @@ HiddenObstacleHypothesis ControlTreePlanner::place_hypothesis(const Observation&
     const double into_len = norm(into);
     const Vec2 n = into_len > 1e-12 ? into / into_len : Vec2{};
     const Vec2 c = t + r.direction[j] * s + n * hypothesis_inset_;
-    const double d_path = distance_to_polyline(obs.reference_path, c);
+    const double d_path = (obs.reference_path != nullptr ? distance_to_polyline(*obs.reference_path, c) : std::numeric_limits<double>::infinity());
     const double d_heading = std::abs(wrap_angle(r.world_angle(j) - obs.pose.theta));
     const bool better = j == 0 || d_path < best_path - 1e-9 ||
                         (std::abs(d_path - best_path) <= 1e-9 && d_heading < best_heading);

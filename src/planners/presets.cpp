@@ -7,7 +7,7 @@ const std::vector<PlannerPreset>& planner_presets() {
   static const std::vector<PlannerPreset> presets = {
       {"paper-literal",
        "every solver value and rule as printed in the paper (penalties 1, fixed rho_cons, its stopping rule only, "
-       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only, no blind points, constant-velocity movers, a failed solve brakes)",
+       "eq. risk_radius at every step, no recovery bound or roll-out, the robot as one circle planned at its centre, visible obstacles only, no blind points, no path corridor, constant-velocity movers, a failed solve brakes)",
        {"mpc-best", "mpc-worst", "cmpc0", "cmpc"},
        {
            {"rho_kin", "1"},
@@ -27,6 +27,7 @@ const std::vector<PlannerPreset>& planner_presets() {
            {"risk_reveal", "false"},
            {"risk_escape", "false"},
            {"predict_stop", "false"},
+           {"path_corridor", "0"},
            {"recovery_iterations", "0"},
            {"recovery_rollout", "false"},
            {"footprint", "circle"},

@@ -9,6 +9,7 @@
 #include "occnav/core/rng.hpp"
 #include "occnav/planning/footprint.hpp"
 #include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/polyline.hpp"
 
 namespace occnav {
 
@@ -21,50 +22,6 @@ bool segment_meets(Vec2 a, Vec2 b, const Circle& c) {
   double t = len2 > 0.0 ? dot(c.c - a, ab) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
   return squared_norm(c.c - (a + ab * t)) <= c.r * c.r;
-}
-
-// Arc length of the projection of `p` on the polyline, searched among the segments that overlap
-// the arc-length window [lo, hi] (the whole path when lo > hi).
-double project_in_window(const std::vector<Vec2>& path, Vec2 p, double lo, double hi) {
-  double best_s = 0.0, best_d2 = std::numeric_limits<double>::infinity(), s0 = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const Vec2 a = path[k - 1], ab = path[k] - a;
-    const double len = norm(ab);
-    const double s1 = s0 + len;
-    if (lo > hi || (s1 >= lo && s0 <= hi)) {
-      double t = len > 0.0 ? std::clamp(dot(p - a, ab) / (len * len), 0.0, 1.0) : 0.0;
-      if (lo <= hi) t = std::clamp(t, len > 0.0 ? (lo - s0) / len : 0.0, len > 0.0 ? (hi - s0) / len : 1.0);
-      t = std::clamp(t, 0.0, 1.0);
-      const double d2 = squared_norm(p - (a + ab * t));
-      if (d2 < best_d2) best_d2 = d2, best_s = s0 + t * len;
-    }
-    s0 = s1;
-  }
-  return best_s;
-}
-
-// Point and left normal of the polyline at arc length s (clamped to its ends).
-void path_frame_at(const std::vector<Vec2>& path, double s, Vec2& point, Vec2& normal) {
-  double s0 = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) {
-    const Vec2 ab = path[k] - path[k - 1];
-    const double len = norm(ab);
-    if ((s <= s0 + len || k + 1 == path.size()) && len > 0.0) {
-      const double t = std::clamp((s - s0) / len, 0.0, 1.0);
-      point = path[k - 1] + ab * t;
-      normal = perp(ab / len);
-      return;
-    }
-    s0 += len;
-  }
-  point = path.back();
-  normal = {0.0, 1.0};
-}
-
-double polyline_length(const std::vector<Vec2>& path) {
-  double L = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) L += distance(path[k - 1], path[k]);
-  return L;
 }
 
 }  // namespace
@@ -251,19 +208,19 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
   double s_target = 0.0, ref_length = 0.0;
   if (follow) {
     ref_length = polyline_length(*ref);
-    if (obs.step == 0 || !(progress_ >= 0.0)) progress_ = project_in_window(*ref, start, 1.0, 0.0);
-    else progress_ = std::max(progress_, project_in_window(*ref, start, progress_ - 1.0, progress_ + params_.progress_window));
+    if (obs.step == 0 || !(progress_ >= 0.0)) progress_ = polyline_project(*ref, start, 1.0, 0.0);
+    else progress_ = std::max(progress_, polyline_project(*ref, start, progress_ - 1.0, progress_ + params_.progress_window));
     const double reach = std::max(std::max(obs.v_ref, 0.0) * params_.horizon_time, params_.lookahead_min);
     s_target = std::min(progress_ + reach, ref_length);
     Vec2 n;
-    path_frame_at(*ref, s_target, goal, n);
+    polyline_frame_at(*ref, s_target, goal, n);
     if (!point_free(goal) && s_target < ref_length) {
       bool found = false;
       for (double ds = 0.0; ds <= params_.window_ahead + 4.0 && !found; ds += 0.5)
         for (double dd = 0.0; dd <= params_.path_half_width && !found; dd += 0.5)
           for (double side : {1.0, -1.0}) {
             Vec2 q, nq;
-            path_frame_at(*ref, std::min(s_target + ds, ref_length), q, nq);
+            polyline_frame_at(*ref, std::min(s_target + ds, ref_length), q, nq);
             q = q + nq * (side * dd);
             if (point_free(q)) {
               goal = q;
@@ -329,7 +286,7 @@ GuidanceResult GuidancePlanner::plan(const Observation& obs, std::uint64_t seed)
       const double along = rng.uniform(s_lo, s_hi);
       const double across = rng.uniform(-params_.path_half_width, params_.path_half_width);
       Vec2 c, cn;
-      path_frame_at(*ref, along, c, cn);
+      polyline_frame_at(*ref, along, c, cn);
       q = c + cn * across;
     } else {
       const double a = rng.uniform(-params_.window_back, ahead);

@@ -230,6 +230,19 @@ double evaluate(const ProblemSpec& p, int z, const StageVec* x, const BranchDual
       }
     }
 
+    // Keep-in row at s(k+1) (problem.hpp, ours): w·max(0, aᵀp + b)²
+    if (br.keep_in_weight > 0.0) {
+      const BranchSpec::KeepInRow& row = br.keep_in[k];
+      const double g = row.a.x() * xk(kIpx) + row.a.y() * xk(kIpy) + row.b;
+      if (g > 0.0) {
+        L += br.keep_in_weight * g * g;
+        if constexpr (kDerivs) {
+          grad[k].segment<2>(kIpx) += (2.0 * br.keep_in_weight * g) * row.a;
+          if constexpr (kHess) d[k].block<2, 2>(kIpx, kIpx).noalias() += (2.0 * br.keep_in_weight) * (row.a * row.a.transpose());
+        }
+      }
+    }
+
     // Input limits (problem.hpp rows), linear inequalities with squared penalties
     {
       const double rho = du.penalty_scale * p.penalties.rho_input;

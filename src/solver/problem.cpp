@@ -175,6 +175,14 @@ InputCheck ProblemSpec::validate() const {
                  require(m.stop_time >= 0.0, "stop_time", m.stop_time, "must be >= 0 s (+inf: never stops)", z, j)});
       if (!c.ok()) return c;
     }
+    if (!(std::isfinite(b.keep_in_weight) && b.keep_in_weight >= 0.0))
+      return issue(Kind::kOutOfRange, "keep_in_weight", b.keep_in_weight, "must be finite and >= 0", z);
+    if (b.keep_in_weight > 0.0)
+      for (int k = 0; k < horizon; ++k) {
+        const BranchSpec::KeepInRow& row = b.keep_in[k];
+        for (double v : {row.a.x(), row.a.y(), row.b})
+          if (!std::isfinite(v)) return issue(Kind::kNonFinite, "keep_in[*] (a row's a or b)", v, "must be finite", z);
+      }
     c = first({require_finite(b.guidance, "guidance", z),
                require(std::isfinite(b.consensus_weight) && b.consensus_weight >= 0.0, "consensus_weight",
                        b.consensus_weight, "must be finite and >= 0", z)});

@@ -129,7 +129,24 @@ double CmpcNlp::branch_cost(int z, const double* x) const {
   }
   const double gx = x[index(z, n - 1, kIpx)] - p_.branches[z].guidance.x();
   const double gy = x[index(z, n - 1, kIpy)] - p_.branches[z].guidance.y();
-  return j + p_.weights.w_guide * (gx * gx + gy * gy);
+  return j + p_.weights.w_guide * (gx * gx + gy * gy) + keep_in_cost(z, x);
+}
+
+// C_keep (problem.hpp): w·max(0, aᵀp(k+1) + b)² per state; its value at the row.
+double CmpcNlp::keep_in_excess(int z, int k, const double* x) const {
+  const solver::BranchSpec::KeepInRow& row = p_.branches[z].keep_in[k];
+  return std::max(0.0, row.a.x() * x[index(z, k, kIpx)] + row.a.y() * x[index(z, k, kIpy)] + row.b);
+}
+
+double CmpcNlp::keep_in_cost(int z, const double* x) const {
+  const double w = p_.branches[z].keep_in_weight;
+  if (!(w > 0.0)) return 0.0;
+  double j = 0.0;
+  for (int k = 0; k < p_.horizon; ++k) {
+    const double g = keep_in_excess(z, k, x);
+    j += w * g * g;
+  }
+  return j;
 }
 
 double CmpcNlp::objective(const double* x) const {
@@ -155,6 +172,14 @@ void CmpcNlp::objective_gradient(const double* x, double* grad) const {
     }
     grad[index(z, n - 1, kIpx)] += wz * 2.0 * p_.weights.w_guide * (x[index(z, n - 1, kIpx)] - p_.branches[z].guidance.x());
     grad[index(z, n - 1, kIpy)] += wz * 2.0 * p_.weights.w_guide * (x[index(z, n - 1, kIpy)] - p_.branches[z].guidance.y());
+    const double w = p_.branches[z].keep_in_weight;
+    if (w > 0.0)
+      for (int k = 0; k < n; ++k) {
+        const double g = keep_in_excess(z, k, x);
+        const Eigen::Vector2d& a = p_.branches[z].keep_in[k].a;
+        grad[index(z, k, kIpx)] += wz * 2.0 * w * g * a.x();
+        grad[index(z, k, kIpy)] += wz * 2.0 * w * g * a.y();
+      }
   }
 }
 
@@ -288,6 +313,16 @@ void CmpcNlp::hessian_values(const double* x, double obj_factor, const double* l
     }
     values[hess_slot(z, n - 1, kIpx)] += wz * 2.0 * p_.weights.w_guide;
     values[hess_slot(z, n - 1, kIpy)] += wz * 2.0 * p_.weights.w_guide;
+    // C_keep: 2w·aaᵀ where the row is active (piecewise quadratic)
+    const double w = p_.branches[z].keep_in_weight;
+    if (w > 0.0)
+      for (int k = 0; k < n; ++k) {
+        if (!(keep_in_excess(z, k, x) > 0.0)) continue;
+        const Eigen::Vector2d& a = p_.branches[z].keep_in[k].a;
+        values[hess_slot(z, k, kIpx)] += wz * 2.0 * w * a.x() * a.x();
+        values[hess_slot(z, k, kIpy)] += wz * 2.0 * w * a.y() * a.y();
+        values[hess_slot(z, k, 7)] += wz * 2.0 * w * a.x() * a.y();
+      }
   }
 
   // Σ λ_i ∇²g_i: unicycle rows (k ≥ 1, where θ_k is a variable) and circle rows

@@ -70,6 +70,7 @@ class CmpcNlp {
 
   double objective(const double* x) const;
   double branch_cost(int branch, const double* x) const;  // J_z, unweighted
+  double keep_in_cost(int branch, const double* x) const;  // C_keep of branch (problem.hpp), in J_z
   void objective_gradient(const double* x, double* grad) const;
   void constraints(const double* x, double* g) const;
   // Jacobian of the rows, triplets (row, column) fixed at set-up; values in the same order.
@@ -93,6 +94,7 @@ class CmpcNlp {
   template <class Emit>
   void walk_jacobian(const double* x, Emit&& emit) const;
   int hess_slot(int branch, int stage, int entry) const;
+  double keep_in_excess(int branch, int stage, const double* x) const;  // max(0, aᵀp + b) of a keep-in row
 
   solver::ProblemSpec p_;
   int n_ = 0;

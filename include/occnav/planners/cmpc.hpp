@@ -32,6 +32,7 @@
 #include "occnav/planners/rollout_recovery.hpp"
 #include "occnav/planning/guidance.hpp"
 #include "occnav/planning/occlusion.hpp"
+#include "occnav/planning/path_corridor.hpp"
 #include "occnav/planners/registry.hpp"
 #include "occnav/planners/reverse_manoeuvre.hpp"
 #include "occnav/planning/risk_regions.hpp"
@@ -80,11 +81,17 @@ class CmpcPlanner final : public Planner {
   // Predicted sensor poses of branch z's states s(1) … s(N) for risk_reveal (risk_reveal.hpp): the
   // last usable plan shifted by one control period, else the robot rolled straight on.
   void predict_sight_path(const Observation& obs, int z);
+  // The last solve's state s(k + shift) of branch z (planned point), linearly interpolated between
+  // stages and held at s(N): where the next warm start puts state k.
+  solver::State shifted_plan_state(int z, int k, double shift) const;
   // After a failed solve with a seen mover in range (risk_escape): the same problem solved again
   // without its risk circles; true, with `out` filled as a fallback step, when that plan is
   // usable. Each failed step tries the risk circles first (holding the escape for 0.5–2 s after
   // an escape plan measured worse on the dense family: 3/2/3 mover collisions against 0/0/3).
   bool escape_without_risk(const Observation& obs, Plan& out);
+  // Keep-in rows of branch z for the reference path's corridor (path_corridor.hpp), linearised at
+  // the warm start's points (as predict_sight_path's, at the planned point).
+  void fill_keep_in(const Observation& obs, int z, solver::BranchSpec& b) const;
   // Speed above which an obstacle counts as a mover for the escape, m/s.
   static constexpr double kEscapeMoverSpeed = 0.05;
 
@@ -120,6 +127,7 @@ class CmpcPlanner final : public Planner {
   std::vector<OccludedRegion> regions_;
   bool blind_reaction_ = false;
   SeenSpace seen_;                  // cells the sensor has seen this episode
+  PathCorridor corridor_;           // the bending reference path's corridor and the progress along it
   std::vector<BlindPoint> blind_;   // this step's blind hiding points
   std::vector<RiskCircle> risk_scratch_;
   std::vector<std::vector<RiskCircle>> branch_risk_;  // per branch, for the plan record

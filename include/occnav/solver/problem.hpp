@@ -163,6 +163,17 @@ struct BranchSpec {
 
   Eigen::Vector2d guidance = Eigen::Vector2d::Zero();  // target g of C_guide at s(N), m
 
+  // Keep-in rows (ours, not in the paper): a soft half-plane per state, the cost
+  //   C_keep = keep_in_weight · Σ_k max(0, a_kᵀ·(px, py)(k+1) + b_k)²,   k = 0 … N−1,
+  // added to eq. (cost). The planners use them for the corridor around a bending reference path
+  // (path_corridor.hpp). keep_in_weight = 0 (the default): no term.
+  struct KeepInRow {
+    Eigen::Vector2d a = Eigen::Vector2d::Zero();
+    double b = -1.0;  // with a = 0: never active
+  };
+  std::array<KeepInRow, kMaxHorizon> keep_in{};
+  double keep_in_weight = 0.0;
+
   // Weight of this branch in the consensus average, eq. (consensus update): 1/N_z for CMPC (any
   // equal values do, they are normalised), the belief probability for the control tree.
   double consensus_weight = 1.0;

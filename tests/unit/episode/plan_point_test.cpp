@@ -3,7 +3,10 @@
 // turn. So a plan made for the rear axle and recorded at the centre (copy_trajectory) predicts
 // where the car's centre goes, and a plan made for the centre (the paper's model) cuts the
 // inside of the turn. Measured here on a 90° left turn without obstacles: the plan of each step
-// against the car's centre one plan step (0.25 s) and four (1 s) later.
+// against the car's centre one plan step (0.25 s) and four (1 s) later. The reference path's
+// corridor (path_corridor.hpp) is off: on this short turn, with the goal 6 m past the corner,
+// the plans ride the corridor's outer edge and loop into the goal, and their 1 s prediction
+// misses by 0.23 m (rear axle) and 0.29 m (centre), which would hide the plan point's effect.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +31,7 @@ PredictionError prediction_error(const std::string& plan_point) {
   s.reference_path = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 6.0}};
   EpisodeOptions o;
   o.planner = "mpc-best";
-  o.overrides = {{"plan_point", plan_point}};
+  o.overrides = {{"plan_point", plan_point}, {"path_corridor", "0"}};
   o.record_steps = true;
   const EpisodeResult r = run_episode(s, o);
   EXPECT_EQ(r.status, "ok");

@@ -24,14 +24,13 @@ struct Both {
   double relative_gap = 0.0;
 };
 
-Both solve_both(const solver::ProblemSpec& p) {
+Both solve_both(const solver::ProblemSpec& p, solver::SolverOptions o = {}) {
   const CmpcNlp nlp(p);
   Both b;
   IpoptOracle ipopt;
   b.ipopt = ipopt.solve(nlp);
   b.ipopt_q = assess(nlp, b.ipopt.x.data());
 
-  solver::SolverOptions o;
   o.parallel = false;
   solver::ConsensusSolver occ(o);
   b.report = occ.solve(p);
@@ -104,6 +103,29 @@ TEST(OracleAgreement, OneObstacleDetour) {
   const Both b = solve_both(p);
   expect_agreement(b, "detour");
   EXPECT_GT(b.ipopt_q.objective, 1e-3);  // a real detour, not the straight run
+}
+
+// A guidance point 3 m to the left of the straight run and keep-in rows y ≤ 1 on every state
+// (BranchSpec::keep_in, the path corridor's form): the soft corridor and C_guide pull against each
+// other, so the optimum leaves the corridor by a computed amount in both solvers.
+TEST(OracleAgreement, KeepInCorridorAgainstAnOffsetGuidancePoint) {
+  solver::ProblemSpec p = base_problem();
+  p.branches[0].guidance = {p.horizon * p.dt * 1.8, 3.0};
+  p.branches[0].keep_in_weight = 10.0;
+  for (int k = 0; k < p.horizon; ++k) p.branches[0].keep_in[k] = {Eigen::Vector2d(0.0, 1.0), -1.0};
+  // At the default tolerances occnav stops 0.24 m and 2.3 % below Ipopt (its kinematic slack,
+  // above); at tighter ones the two meet, which checks the term itself.
+  solver::SolverOptions tight;
+  tight.feasibility_tol = 1e-3;
+  tight.xi_pri = 1e-3;
+  tight.xi_dual = 1e-3;
+  tight.max_iterations = 2000;
+  const Both b = solve_both(p, tight);
+  expect_agreement(b, "keep-in");
+  // The last state sits between the corridor's edge and the guidance point: the corridor works.
+  const double y_end = b.ipopt.x[solver::kNx * (p.horizon - 1) + solver::kIpy];
+  EXPECT_GT(y_end, 1.0);
+  EXPECT_LT(y_end, 2.5);
 }
 
 // Known difference, kept as documentation: an obstacle almost centred on the cold start's straight

@@ -65,9 +65,25 @@ void make_capsule(ProblemSpec& p, int branch, double a, double offset = 0.0) {
   }
 }
 
+// Keep-in rows (BranchSpec::keep_in) on every state of `branch`, about half of them active at the
+// fixture's point: a random unit normal through a point 0.3 m off the state either way.
+void add_keep_in(Fixture& f, int branch) {
+  BranchSpec& b = f.p.branches[branch];
+  b.keep_in_weight = 7.0;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  for (int k = 0; k < f.p.horizon; ++k) {
+    const double phi = angle(rng);
+    b.keep_in[k].a = {std::cos(phi), std::sin(phi)};
+    const Eigen::Vector2d pk = f.x[k].segment<2>(kIpx);
+    b.keep_in[k].b = -b.keep_in[k].a.dot(pk) + (k % 2 == 0 ? 0.3 : -0.3);
+  }
+}
+
 void check_gradient(int branch, bool with_accel_limit, PenaltyRule rule, bool speed_risk = false, double capsule = 0.0,
-                    double offset = 0.0) {
+                    double offset = 0.0, bool keep_in = false) {
   Fixture f(branch, with_accel_limit);
+  if (keep_in) add_keep_in(f, branch);
   if (speed_risk) make_speed_dependent(f.p, branch);
   if (capsule > 0.0 || offset != 0.0) make_capsule(f.p, branch, capsule, offset);
   const int n = f.p.horizon;
@@ -94,6 +110,23 @@ TEST(Lagrangian, GradientMatchesFiniteDifferences) {
   for (int branch : {0, 2})
     for (bool accel : {false, true})
       for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual}) check_gradient(branch, accel, rule);
+}
+
+TEST(Lagrangian, GradientMatchesFiniteDifferencesWithKeepInRows) {
+  for (int branch : {0, 2})
+    for (PenaltyRule rule : {PenaltyRule::kPositive, PenaltyRule::kActiveOrDual})
+      check_gradient(branch, true, rule, false, 0.0, 0.0, true);
+}
+
+// The keep-in term by hand at one state: only the active rows count, w·g² each.
+TEST(Lagrangian, KeepInRowsAddTheirSquaredExcess) {
+  Fixture f(0, false);
+  const double base = lagrangian(f.p, 0, f.x.data(), f.duals, f.cons, PenaltyRule::kPositive);
+  add_keep_in(f, 0);
+  const double with = lagrangian(f.p, 0, f.x.data(), f.duals, f.cons, PenaltyRule::kPositive);
+  // Rows of even k are 0.3 m violated, odd ones 0.3 m inside: ⌈N/2⌉ active rows of 7·0.09.
+  const int active = (f.p.horizon + 1) / 2;
+  EXPECT_NEAR(with - base, active * 7.0 * 0.09, 1e-9);
 }
 
 TEST(Lagrangian, GradientMatchesFiniteDifferencesWithSpeedDependentRisk) {
