@@ -350,6 +350,12 @@ void CmpcPlanner::fill_keep_in(const Observation& obs, int z, solver::BranchSpec
   const double v_fast = std::max(obs.robot->max_speed, problem_.v_ref);
   const Vec2 s0{problem_.s0(0), problem_.s0(1)};
   const Vec2 h{std::cos(problem_.s0(2)), std::sin(problem_.s0(2))};
+  // A robot already outside the corridor (it overshot a turn, or avoided something) is let back
+  // in gradually, as the containment rule does for risk circles: state k may still be outside by
+  // what the robot is now less kCorridorReturnRate·t_k, so that s(1) is never priced for where
+  // the car cannot help being.
+  const KeepInHalfPlane now = corridor_.row(s0, 2.0);
+  const double excess_now = std::max(0.0, dot(now.a, s0) + now.b);
   for (int k = 0; k < n; ++k) {
     // The warm start's point of s(k+1): the last usable plan's s(k + 1 + shift), linearly
     // interpolated and held at s(N); without one, straight on at the measured speed.
@@ -359,8 +365,9 @@ void CmpcPlanner::fill_keep_in(const Observation& obs, int z, solver::BranchSpec
       q = {sk(0), sk(1)};
     }
     const KeepInHalfPlane row = corridor_.row(q, v_fast * (k + 1) * dt + 2.0);
+    const double slack = std::max(0.0, excess_now - kCorridorReturnRate * (k + 1) * dt);
     b.keep_in[static_cast<std::size_t>(k)].a = Eigen::Vector2d(row.a.x, row.a.y);
-    b.keep_in[static_cast<std::size_t>(k)].b = row.b;
+    b.keep_in[static_cast<std::size_t>(k)].b = row.b - slack;
   }
   b.keep_in_weight = corridor_.params().weight;
 }

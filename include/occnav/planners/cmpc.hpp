@@ -94,6 +94,8 @@ class CmpcPlanner final : public Planner {
   void fill_keep_in(const Observation& obs, int z, solver::BranchSpec& b) const;
   // Speed above which an obstacle counts as a mover for the escape, m/s.
   static constexpr double kEscapeMoverSpeed = 0.05;
+  // How fast a robot outside the path corridor is asked back into it, m/s (fill_keep_in).
+  static constexpr double kCorridorReturnRate = 0.5;
 
   std::string name_;
   // Resolved parameters (read once from params_).

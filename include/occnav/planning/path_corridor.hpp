@@ -17,6 +17,9 @@
 // each step differs from the last (measured: the 1 s prediction error of a rear-axle plan round a
 // 6 m L-turn went from 0.086 m to 0.23 m). A point on the path (‖q_k − r_k‖ < 1 mm) gets no row.
 //
+// The caller lets a robot that is already outside back in gradually (CmpcPlanner::fill_keep_in:
+// each row's edge moved out by the robot's present excess less 0.5 m/s·t_k).
+//
 // Only paths of three or more points bend; a straight reference path (the paper's scenes,
 // `crossing`, `corridor`, `dense`) gets no corridor, as the guidance planner follows only a
 // bending one (guidance.hpp).
