@@ -12,10 +12,11 @@
 // priced by the solver as weight·max(0, g_k)² (solver::BranchSpec::keep_in). On a straight stretch
 // this is the lateral offset. The path is taken with its corners rounded (a fillet arc of radius
 // `corner_radius`, shrunk where a leg is shorter than twice its tangent length, drawn as chords
-// of at most 10°), so that the nearest point and a_k turn continuously around a corner: with the
-// sharp polyline, states inside a turn jump from one leg's row to the other's and the plan of
-// each step differs from the last (measured: the 1 s prediction error of a rear-axle plan round a
-// 6 m L-turn went from 0.086 m to 0.23 m). A point on the path (‖q_k − r_k‖ < 1 mm) gets no row.
+// of at most 10°), so that the nearest point and a_k turn continuously around a corner; with the
+// sharp polyline, states inside a turn jump from one leg's row to the other's. (Measured on the
+// robustness suite, seeds 1–39: 33/33/33 goals for cmpc/cmpc0/mpc-worst with sharp corners,
+// 34/33/32 rounded: no clear difference; rounding is kept for the continuity.) A point on the
+// path (‖q_k − r_k‖ < 1 mm) gets no row.
 //
 // The caller lets a robot that is already outside back in gradually (CmpcPlanner::fill_keep_in:
 // each row's edge moved out by the robot's present excess less 0.5 m/s·t_k).
