@@ -26,6 +26,15 @@ inline Scenario straight_road(const std::string& name, double length) {
   return s;
 }
 
+// The car at the origin facing +x on an L-shaped road: the reference path (0,0) → (leg1, 0) →
+// (leg1, leg2), a left turn, with the goal at its end.
+inline Scenario l_turn_road(const std::string& name, double leg1, double leg2) {
+  Scenario s = straight_road(name, leg1);
+  s.robot.goal = {leg1, leg2};
+  s.reference_path = {{0.0, 0.0}, {leg1, 0.0}, {leg1, leg2}};
+  return s;
+}
+
 // An axis-aligned block of the scenario centred at `c` (1.5 m x 1.5 m unless `size` is given),
 // static or moving laterally.
 inline ObstacleSpec block_spec(const std::string& name, Vec2 c, std::optional<LateralMotion> motion = std::nullopt,

@@ -16,9 +16,7 @@ namespace occnav {
 namespace {
 
 Scenario l_turn_around_an_unseen_building() {
-  Scenario s = test::straight_road("l-turn-building", 20.0);
-  s.robot.goal = {20.0, 18.0};
-  s.reference_path = {{0.0, 0.0}, {20.0, 0.0}, {20.0, 18.0}};
+  Scenario s = test::l_turn_road("l-turn-building", 20.0, 18.0);
   s.sensor.range = 6.6;
   s.sim.time_limit = 60.0;
   // 16 m x 15 m, 2.45 m beside the first leg and 2.4 m beside the second; its centre is at least

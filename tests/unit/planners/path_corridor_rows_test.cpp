@@ -19,12 +19,7 @@
 namespace occnav {
 namespace {
 
-Scenario l_path() {
-  Scenario s = test::straight_road("l-path", 20.0);
-  s.robot.goal = {20.0, 20.0};
-  s.reference_path = {{0.0, 0.0}, {20.0, 0.0}, {20.0, 20.0}};
-  return s;
-}
+Scenario l_path() { return test::l_turn_road("l-path", 20.0, 20.0); }
 
 const solver::ProblemSpec& first_problem(const std::string& planner, const Scenario& s, Pose pose,
                                          std::unique_ptr<Planner>& keep,
