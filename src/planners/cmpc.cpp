@@ -117,6 +117,10 @@ std::vector<ParamDecl> cmpc_family_params(const std::vector<double>& branch_vobs
       {"blind_remembered", K::kInteger, 2.0, "", 0, 8, {},
        "risk circles (reachable sets) around the nearest remembered obstacles of a mover's size out of the field of "
        "view, which may start to move unseen (0: remembered obstacles stay static; seen_space.hpp)"},
+      {"blind_mover_sides", K::kBool, 0.0, "", 0, 1, {},
+       "blind_remembered counts a remembered obstacle as a possible mover only if also its longer side is at most "
+       "1.25 x the default obstacle's (false: a bounding radius up to twice the default's, which takes in boards, "
+       "wall pieces and large blocks; measured in the README, Robustness)"},
       {"path_corridor", K::kNumber, 1.5, "m", 0.0, 100.0, {},
        "half-width of the soft corridor around a bending reference path (3+ points) that planned states keep to, "
        "priced by w_path (0: off, the paper's C_guide at s(N) only; path_corridor.hpp, README)"},
@@ -188,6 +192,7 @@ CmpcPlanner::CmpcPlanner(std::string name, ParamSet params)
   const bool any_risk = std::any_of(branch_vobs_.begin(), branch_vobs_.end(), [](double v) { return v > 0.0; });
   sp.points = any_risk ? p.integer("blind_points") : 0;
   sp.remembered_points = any_risk ? p.integer("blind_remembered") : 0;
+  sp.mover_sides = p.boolean("blind_mover_sides");
   seen_ = SeenSpace(sp);
   PathCorridorParams cp;
   cp.half_width = p.number("path_corridor");

@@ -155,8 +155,10 @@ void SeenSpace::blind_points(const Observation& obs, std::vector<BlindPoint>& ou
   // Remembered obstacles of a mover's size out of view: any may start to move unseen.
   const std::size_t first = out.size();
   const double r_h = 0.5 * norm(obs.default_obstacle_size);
+  const double side = kMoverSideSlack * std::max(obs.default_obstacle_size.x, obs.default_obstacle_size.y);
   for (const VisibleObstacle& o : obs.obstacles) {
     if (!o.remembered || o.bound.r > 2.0 * r_h) continue;
+    if (params_.mover_sides && std::max(o.box.size.x, o.box.size.y) > side) continue;  // a board or wall piece
     const Vec2 rel = o.bound.c - obs.pose.p;
     const double dist = norm(rel);
     if (blind_spot(obs, heading, rel, dist, fov, reach)) out.push_back({o.bound.c, dist, kRememberedKey + o.id, o.bound.r});

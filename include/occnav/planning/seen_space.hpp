@@ -43,11 +43,18 @@
 
 namespace occnav {
 
+// How much longer than the default obstacle's longer side a remembered obstacle's longer side may
+// be and still count as a possible mover (SeenSpaceParams::mover_sides): a quarter.
+inline constexpr double kMoverSideSlack = 1.25;
+
 struct SeenSpaceParams {
   double cell = 0.5;    // edge of a grid cell, m
   int window = 256;     // cells per side of the ring buffer (128 m at 0.5 m; a power of two wraps by a mask)
   int points = 2;       // most blind hiding points returned from the seen-space frontier
   int remembered_points = 2;  // most remembered obstacles returned as blind points
+  // A remembered obstacle counts as a mover's size only when also its longer side is at most
+  // kMoverSideSlack × the default obstacle's longer side (false: the bounding radius alone).
+  bool mover_sides = false;
   double reach = 10.0;  // search radius around the robot's centre, m
   // Farthest a hidden obstacle's edge is from the nearest known obstacle, in hidden-obstacle
   // widths (its inscribed diameter): a hidden obstacle waits behind an occluder.

@@ -1,5 +1,6 @@
 // Seen space and blind hiding points (seen_space.hpp), and their risk circles
 // (compute_blind_risk_regions), against geometry worked out by hand and brute-force scans.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -153,6 +154,34 @@ TEST(SeenSpace, ARememberedBlockOutOfViewIsABlindPointButAWallIsNot) {
   EXPECT_NEAR(pts[0].p.x, 1.0, 1e-12);
   EXPECT_NEAR(pts[0].p.y, 3.0, 1e-12);
   EXPECT_NEAR(pts[0].radius, block.bound.r, 1e-12);
+}
+
+// A 3.6 m × 0.3 m board has a bounding radius (1.81 m) under twice the default 1.5 m block's
+// (2.12 m), so by radius alone it may be a mover; with mover_sides its longer side (3.6 m >
+// 1.25 × 1.5 m) rules it out, and a 1.8 m square (1.8 ≤ 1.875) still counts.
+TEST(SeenSpace, MoverSidesRuleOutABoardButNotASquare) {
+  VisibleObstacle board = square(3, {1.0, 3.0}, 1.0);  // 71.6° off the heading: out of view
+  board.box.size = {3.6, 0.3};
+  board.bound = board.box.bounding_circle();
+  board.remembered = true;
+  VisibleObstacle big = square(4, {1.0, -3.0}, 1.8);
+  big.remembered = true;
+  for (bool sides : {false, true}) {
+    SeenSpaceParams sp;
+    sp.mover_sides = sides;
+    SeenSpace s(sp);
+    Observation o = view({0.0, 0.0}, 0.0, 10.0, 60.0);
+    o.obstacles = {board, big};
+    s.update(o);
+    std::vector<BlindPoint> all;
+    s.blind_points(o, all);
+    std::vector<std::int64_t> keys;
+    for (const BlindPoint& b : all)
+      if (b.key >= kRememberedKey) keys.push_back(b.key - kRememberedKey);
+    std::sort(keys.begin(), keys.end());
+    if (sides) EXPECT_EQ(keys, (std::vector<std::int64_t>{4}));
+    else EXPECT_EQ(keys, (std::vector<std::int64_t>{3, 4}));
+  }
 }
 
 TEST(BlindRisk, CirclesFollowTheModelWithTheHiddenObstaclesRadius) {
