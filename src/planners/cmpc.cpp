@@ -347,7 +347,7 @@ solver::State CmpcPlanner::shifted_plan_state(int z, int k, double shift) const 
   return {a(0) + w * (b(0) - a(0)), a(1) + w * (b(1) - a(1)), a(2) + w * (b(2) - a(2))};
 }
 
-void CmpcPlanner::fill_keep_in(const Observation& obs, int z, solver::BranchSpec& b) const {
+void CmpcPlanner::fill_keep_in(const Observation& obs, int z, double excess_now, solver::BranchSpec& b) const {
   const int n = problem_.horizon;
   const double dt = problem_.dt;
   const double shift = shared_.shift_for(obs.control_period);
@@ -355,12 +355,6 @@ void CmpcPlanner::fill_keep_in(const Observation& obs, int z, solver::BranchSpec
   const double v_fast = std::max(obs.robot->max_speed, problem_.v_ref);
   const Vec2 s0{problem_.s0(0), problem_.s0(1)};
   const Vec2 h{std::cos(problem_.s0(2)), std::sin(problem_.s0(2))};
-  // A robot already outside the corridor (it overshot a turn, or avoided something) is let back
-  // in gradually, as the containment rule does for risk circles: state k may still be outside by
-  // what the robot is now less kCorridorReturnRate·t_k, so that s(1) is never priced for where
-  // the car cannot help being.
-  const KeepInHalfPlane now = corridor_.row(s0, 2.0);
-  const double excess_now = std::max(0.0, dot(now.a, s0) + now.b);
   for (int k = 0; k < n; ++k) {
     // The warm start's point of s(k+1): the last usable plan's s(k + 1 + shift), linearly
     // interpolated and held at s(N); without one, straight on at the measured speed.
@@ -419,13 +413,23 @@ solver::InputCheck CmpcPlanner::build_problem(const Observation& obs, const Guid
 
   // The bending reference path's corridor (path_corridor.hpp), from the solver's planned point.
   const bool corridor = corridor_.applies(obs.reference_path);
-  if (corridor) corridor_.update_progress(*obs.reference_path, Vec2{problem_.s0(0), problem_.s0(1)}, obs.step == 0);
+  double excess_now = 0.0;
+  if (corridor) {
+    const Vec2 s0{problem_.s0(0), problem_.s0(1)};
+    corridor_.update_progress(*obs.reference_path, s0, obs.step == 0);
+    // A robot already outside the corridor (it overshot a turn, or avoided something) is let back
+    // in gradually, as the containment rule does for risk circles: state k may still be outside
+    // by what the robot is now less kCorridorReturnRate·t_k, so that s(1) is never priced for
+    // where the car cannot help being.
+    const KeepInHalfPlane now = corridor_.row(s0, 2.0);
+    excess_now = std::max(0.0, dot(now.a, s0) + now.b);
+  }
 
   for (int z = 0; z < problem_.n_branches; ++z) {
     solver::BranchSpec& b = problem_.branches[z];
     b = solver::BranchSpec{};
     b.guidance = Eigen::Vector2d(target.x, target.y);
-    if (corridor) fill_keep_in(obs, z, b);
+    if (corridor) fill_keep_in(obs, z, excess_now, b);
     b.consensus_weight = 1.0;  // eq. (consensus update): the plain mean over N_z branches
     // Risk circles of this branch's v_obs,max (eqs. centers, risk_radius).
     branch_risk_[z].clear();

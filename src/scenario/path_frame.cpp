@@ -55,9 +55,33 @@ PathFrame::PathFrame(const std::vector<Vec2>& path, double corner_radius) {
     leg.len = std::max(0.0, segs[i].len - trim_start[i] - trim_end[i]);
     leg.open_start = i == 0;
     leg.open_end = i + 1 == n;
+    if (i < corner.size() && has_arc[i]) {
+      leg.arc_after = static_cast<int>(arcs_.size());
+      arcs_.push_back(corner[i]);
+    }
     legs_.push_back(leg);
-    if (i < corner.size() && has_arc[i]) arcs_.push_back(corner[i]);
   }
+}
+
+std::vector<Vec2> PathFrame::polyline(double max_chord_angle) const {
+  std::vector<Vec2> out;
+  const auto add = [&out](Vec2 p) {
+    if (out.empty() || !(out.back() == p)) out.push_back(p);
+  };
+  for (const Leg& leg : legs_) {
+    add(leg.a);
+    add(leg.b);
+    if (leg.arc_after < 0) continue;
+    const Arc& arc = arcs_[static_cast<std::size_t>(leg.arc_after)];
+    const double sweep = std::atan2(cross(arc.from, arc.to), dot(arc.from, arc.to));  // signed
+    const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / std::max(max_chord_angle, 1e-3))));
+    // The interior points; the arc's ends are this leg's b and the next leg's a.
+    for (int i = 1; i < pieces; ++i) {
+      const double phi = sweep * i / pieces, c = std::cos(phi), sn = std::sin(phi);
+      add(arc.centre + Vec2{c * arc.from.x - sn * arc.from.y, sn * arc.from.x + c * arc.from.y} * arc.radius);
+    }
+  }
+  return out;
 }
 
 Vec2 PathFrame::tangent(Vec2 p) const {

@@ -90,8 +90,9 @@ class CmpcPlanner final : public Planner {
   // an escape plan measured worse on the dense family: 3/2/3 mover collisions against 0/0/3).
   bool escape_without_risk(const Observation& obs, Plan& out);
   // Keep-in rows of branch z for the reference path's corridor (path_corridor.hpp), linearised at
-  // the warm start's points (as predict_sight_path's, at the planned point).
-  void fill_keep_in(const Observation& obs, int z, solver::BranchSpec& b) const;
+  // the warm start's points (as predict_sight_path's, at the planned point); `excess_now` is how
+  // far the robot is outside the corridor now (the rows are relaxed by it, kCorridorReturnRate).
+  void fill_keep_in(const Observation& obs, int z, double excess_now, solver::BranchSpec& b) const;
   // Speed above which an obstacle counts as a mover for the escape, m/s.
   static constexpr double kEscapeMoverSpeed = 0.05;
   // How fast a robot outside the path corridor is asked back into it, m/s (fill_keep_in).

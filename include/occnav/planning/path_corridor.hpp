@@ -10,9 +10,9 @@
 //         `reach` ahead of it),   a_k = (q_k − r_k)/‖q_k − r_k‖,
 //   g_k(p) = a_kᵀ(p − r_k) − half_width ≤ 0,
 // priced by the solver as weight·max(0, g_k)² (solver::BranchSpec::keep_in). On a straight stretch
-// this is the lateral offset. The path is taken with its corners rounded (a fillet arc of radius
-// `corner_radius`, shrunk where a leg is shorter than twice its tangent length, drawn as chords
-// of at most 10°), so that the nearest point and a_k turn continuously around a corner; with the
+// this is the lateral offset. The path is taken with its corners rounded as the lateral metrics
+// take it (scenario/path_frame.hpp: a fillet arc of radius `corner_radius`, shrunk where a leg is
+// shorter than twice its tangent length), drawn as chords of at most 10°, so that the nearest point and a_k turn continuously around a corner; with the
 // sharp polyline, states inside a turn jump from one leg's row to the other's. (Measured on the
 // robustness suite, seeds 1–39: 33/33/33 goals for cmpc/cmpc0/mpc-worst with sharp corners,
 // 34/33/32 rounded: no clear difference; rounding is kept for the continuity.) A point on the
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "occnav/core/geometry.hpp"
+#include "occnav/scenario/path_frame.hpp"
 
 namespace occnav {
 
@@ -36,13 +37,11 @@ struct PathCorridorParams {
   double half_width = 1.5;       // m; 0 turns the corridor off
   double weight = 10.0;          // price of a squared metre outside, per state
   double progress_window = 6.0;  // the robot's progress is searched up to this far ahead per call, m
-  double corner_radius = 2.0;    // fillet radius of the path's corners, m (as the metrics' path frame)
+  double corner_radius = PathFrame::kDefaultCornerRadius;  // fillet radius of the path's corners, m
 };
 
-// The polyline with each interior corner replaced by a fillet arc of radius `radius` tangent to
-// both legs (the tangent length limited to half of each leg, the radius shrunk to fit), each arc
-// drawn as chords of at most 10°. A path of fewer than three points is returned as it is.
-std::vector<Vec2> round_corners(const std::vector<Vec2>& path, double radius);
+// Largest angle an arc chord of the rounded path spans, rad.
+inline constexpr double kCorridorChordAngle = 10.0 * kPi / 180.0;
 
 // One half-plane aᵀp + b ≤ 0 (a = 0, b = −1: none).
 struct KeepInHalfPlane {
@@ -70,7 +69,8 @@ class PathCorridor {
 
  private:
   PathCorridorParams params_;
-  std::vector<Vec2> rounded_;
+  std::vector<Vec2> rounded_;  // the path's rounded polyline, made by the first update_progress
+  bool rounded_ready_ = false;
   double progress_ = 0.0;
 };
 

@@ -33,16 +33,23 @@ class PathFrame {
   // than two distinct points). The end legs extend past the path's ends.
   Vec2 tangent(Vec2 p) const;
 
+  // The rounded path as a polyline: each leg's ends, and each arc drawn as chords spanning at most
+  // `max_chord_angle` rad (its ends are the legs' ends exactly). Repeated points are dropped; empty
+  // for a path of fewer than two distinct points. A reversal (a turn of π) is cut where the
+  // shorter leg's half ends, as the fillet rule above does.
+  std::vector<Vec2> polyline(double max_chord_angle) const;
+
  private:
   struct Leg {  // a straight piece between two arcs (or the path's ends)
     Vec2 a, b, t;
     double len = 0.0;
     bool open_start = false, open_end = false;  // extends past the path's first / last point
+    int arc_after = -1;                         // index into arcs_ of the fillet after it, or −1
   };
   struct Arc {
     Vec2 centre, from, to;  // from / to: the radial directions (unit) at the arc's ends
     double radius = 0.0;
-    double turn = 1.0;      // +1 counter-clockwise (left turn), −1 clockwise
+    double turn = 1.0;  // +1 counter-clockwise (left turn), −1 clockwise
   };
   std::vector<Leg> legs_;
   std::vector<Arc> arcs_;

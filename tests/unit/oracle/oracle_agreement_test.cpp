@@ -107,7 +107,8 @@ TEST(OracleAgreement, OneObstacleDetour) {
 
 // A guidance point 3 m to the left of the straight run and keep-in rows y ≤ 1 on every state
 // (BranchSpec::keep_in, the path corridor's form): the soft corridor and C_guide pull against each
-// other, so the optimum leaves the corridor by a computed amount in both solvers.
+// other, so the optimum ends between the corridor's edge and the guidance point; the two solvers
+// must find the same one.
 TEST(OracleAgreement, KeepInCorridorAgainstAnOffsetGuidancePoint) {
   solver::ProblemSpec p = base_problem();
   p.branches[0].guidance = {p.horizon * p.dt * 1.8, 3.0};

@@ -46,10 +46,10 @@ TEST(PathCorridor, AppliesToBendingPathsOnly) {
 // g(p) = aᵀp + b for the row of warm-start point q.
 double g(const KeepInHalfPlane& r, Vec2 p) { return dot(r.a, p) + r.b; }
 
-// The L rounded with the default 2 m fillet: leg (0,0)–(8,0), an arc about (8,2) from (8,0) to
-// (10,2) in nine 10° chords, leg (10,2)–(10,10).
-TEST(PathCorridor, RoundsCornersWithTangentArcs) {
-  const std::vector<Vec2> r = round_corners(kL, 2.0);
+// The L rounded with the default 2 m fillet (PathFrame, as the corridor takes it): leg (0,0)–(8,0),
+// an arc about (8,2) from (8,0) to (10,2) in nine 10° chords, leg (10,2)–(10,10).
+TEST(PathCorridor, TheRoundedPathHasTangentArcs) {
+  const std::vector<Vec2> r = PathFrame(kL, 2.0).polyline(kCorridorChordAngle);
   ASSERT_EQ(r.size(), 12u);
   EXPECT_EQ(r.front(), (Vec2{0.0, 0.0}));
   EXPECT_NEAR(r[1].x, 8.0, 1e-12);
@@ -60,14 +60,14 @@ TEST(PathCorridor, RoundsCornersWithTangentArcs) {
   EXPECT_EQ(r.back(), (Vec2{10.0, 10.0}));
   EXPECT_NEAR(polyline_length(r), 16.0 + 9 * 4.0 * std::sin(5.0 * kPi / 180.0), 1e-12);
   // Short legs shrink the arc: the tangent length is at most half a leg (here 1 m of 2 m).
-  const std::vector<Vec2> tight = round_corners({{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 5.0);
+  const std::vector<Vec2> tight = PathFrame({{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 5.0).polyline(kCorridorChordAngle);
   EXPECT_NEAR(tight[1].x, 1.0, 1e-12);
   EXPECT_NEAR(distance(tight[1], {1.0, 1.0}), 1.0, 1e-12);
-  // Straight paths and reversals keep their points.
+  // A straight path keeps its points; a reversal is cut where its legs' halves end (5 m of 10).
   const std::vector<Vec2> straight = {{0.0, 0.0}, {5.0, 0.0}};
-  EXPECT_EQ(round_corners(straight, 2.0), straight);
-  const std::vector<Vec2> back = {{0.0, 0.0}, {5.0, 0.0}, {0.0, 0.0}};
-  EXPECT_EQ(round_corners(back, 2.0), back);
+  EXPECT_EQ(PathFrame(straight).polyline(kCorridorChordAngle), straight);
+  EXPECT_NEAR(polyline_length(PathFrame({{0.0, 0.0}, {5.0, 0.0}, {0.0, 0.0}}).polyline(kCorridorChordAngle)), 5.0,
+              1e-5);
 }
 
 TEST(PathCorridor, HalfPlanesAtHalfWidthFromThePath) {
